@@ -1,0 +1,10 @@
+# Each subfolder of bench/ with a CMakeLists.txt is one benchmark group.
+if(NOT DFB_BUILD_BENCH)
+  return()
+endif()
+file(GLOB children LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(child ${children})
+  if(IS_DIRECTORY ${child} AND EXISTS ${child}/CMakeLists.txt)
+    add_subdirectory(${child})
+  endif()
+endforeach()
