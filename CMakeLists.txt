@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(debris_flow_barrier VERSION 0.1.0 LANGUAGES CXX)
+project(debris_flow_barrier VERSION 0.1.0 LANGUAGES C CXX)
 
 # Co-simulation of debris-flow impact on flexible barriers: see README.md and docs/architecture.md.
 
