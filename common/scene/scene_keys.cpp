@@ -1,0 +1,200 @@
+// The declaration of every key of a scene file. This is the only place where keys, units,
+// defaults and ranges are written; docs/scene-reference.md is generated from it
+// (`orchestrator schema > docs/scene-reference.md`, checked by a test).
+#include <limits>
+
+#include "common/scene/schema.hpp"
+
+namespace dfb::scene {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Range kPositive{0, kInf, true, false};
+const Range kNonNegative{0, kInf, false, false};
+
+struct Builder {
+  Schema& s;
+  static Key key(const std::string& path, Type type, const std::string& doc) {
+    Key k;
+    k.path = path;
+    k.type = type;
+    k.doc = doc;
+    return k;
+  }
+  // A value key: required when `def` is empty, else defaulted to the YAML text `def`.
+  void value(Key k, std::optional<std::string> def, std::string unit = {}, Range range = {}) {
+    k.required = !def;
+    k.default_value = std::move(def);
+    k.unit = std::move(unit);
+    k.range = range;
+    s.add(std::move(k));
+  }
+  void section(const std::string& path, const std::string& doc, bool required = false) {
+    Key k = key(path, Type::section, doc);
+    k.required = required;
+    s.add(std::move(k));
+  }
+  void list(const std::string& path, const std::string& doc) {
+    s.add(key(path, Type::list, doc));
+  }
+  void opaque(const std::string& path, const std::string& doc) {
+    s.add(key(path, Type::opaque, doc));
+  }
+  void num(const std::string& path, const std::string& unit, std::optional<std::string> def,
+           Range range, const std::string& doc) {
+    value(key(path, Type::number, doc), std::move(def), unit, range);
+  }
+  void integer(const std::string& path, std::optional<std::string> def, Range range,
+               const std::string& doc) {
+    value(key(path, Type::integer, doc), std::move(def), {}, range);
+  }
+  void vec3(const std::string& path, const std::string& unit, std::optional<std::string> def,
+            const std::string& doc) {
+    value(key(path, Type::vec3, doc), std::move(def), unit);
+  }
+  void str(const std::string& path, std::optional<std::string> def, const std::string& doc) {
+    value(key(path, Type::string, doc), std::move(def));
+  }
+  void choice(const std::string& path, std::optional<std::string> def,
+              std::vector<std::string> allowed, const std::string& doc) {
+    Key k = key(path, Type::choice, doc);
+    k.allowed = std::move(allowed);
+    value(std::move(k), std::move(def));
+  }
+};
+
+void declare_run(Builder& b) {
+  b.section("run", "Time span, outputs and seed of the run.", true);
+  b.str("run.name", "run", "Name of the run, used for the run directory and reports.");
+  b.num("run.duration", "s", std::nullopt, kPositive, "Simulated time span.");
+  b.num("run.output_interval", "s", "0", kNonNegative,
+        "Simulated time between field outputs; 0 writes fields only at the end.");
+  b.integer("run.seed", "1", kNonNegative, "Seed of every random choice (grain generation).");
+  b.section("gravity", "Gravity; the channel's slope tilts the gravity vector.");
+  b.num("gravity.magnitude", "m/s^2", "9.81", kNonNegative, "Magnitude of gravity.");
+  b.num("gravity.slope_deg", "deg", "0", Range{0, 90, false, true},
+        "Channel inclination: gravity = g (sin a, 0, -cos a) with x downhill along the channel.");
+}
+
+void declare_fluid(Builder& b) {
+  b.section("fluid",
+            "The fluid phase (Bingham mud), solved by the LBM role. Leave it out for a dry run: "
+            "no lbm_solver is launched and no grain-fluid coupling happens.");
+  b.num("fluid.density", "kg/m^3", "1500", kPositive, "Mass density of the fluid.");
+  b.num("fluid.lattice_spacing", "m", std::nullopt, kPositive, "Lattice spacing dx.");
+  b.num("fluid.max_speed", "m/s", "10", kPositive,
+        "Largest flow speed expected; with fluid.mach_max it sets the LBM time step.");
+  b.num("fluid.mach_max", "", "0.1", Range{0, 0.3, true, false},
+        "Bound on the lattice Mach number u_max dt / (dx c_s).");
+  b.section("fluid.rheology", "Constitutive law of the fluid.");
+  b.choice("fluid.rheology.model", "bingham", {"newtonian", "bingham", "herschel_bulkley"},
+           "Rheological model.");
+  b.num("fluid.rheology.viscosity", "Pa s", "0.001", kPositive,
+        "Dynamic viscosity (newtonian model).");
+  b.num("fluid.rheology.yield_stress", "Pa", "500", kNonNegative,
+        "Yield stress (bingham, herschel_bulkley).");
+  b.num("fluid.rheology.plastic_viscosity", "Pa s", "50", kPositive,
+        "Plastic viscosity (bingham) or consistency (herschel_bulkley, unit Pa s^n).");
+  b.num("fluid.rheology.flow_index", "", "1", kPositive, "Flow index n (herschel_bulkley).");
+  b.num("fluid.rheology.max_viscosity", "Pa s", "10000", kPositive,
+        "Cap on the apparent viscosity of the regularized yield-stress models.");
+  b.list("fluid.regions", "Where the fluid starts; the union of the listed regions.");
+  b.choice("fluid.regions[].type", std::nullopt, {"box", "below_plane"}, "Shape of the region.");
+  b.vec3("fluid.regions[].min", "m", "[0, 0, 0]", "Lower corner (box).");
+  b.vec3("fluid.regions[].max", "m", "[0, 0, 0]", "Upper corner (box).");
+  b.vec3("fluid.regions[].point", "m", "[0, 0, 0]", "A point of the plane (below_plane).");
+  b.vec3("fluid.regions[].normal", "", "[0, 0, 1]",
+         "Normal of the plane, pointing away from the fluid (below_plane).");
+}
+
+void declare_grains(Builder& b) {
+  b.section("grains",
+            "The grains, solved by the DEM role. Leave it out for a pure fluid run: no "
+            "dem_solver is launched, and no coupling that needs grains happens.");
+  b.num("grains.density", "kg/m^3", "3500", kPositive, "Mass density of the grains.");
+  b.num("grains.young_modulus", "Pa", "1e9", kPositive, "Young's modulus of the grains.");
+  b.num("grains.poisson_ratio", "", "0.3", Range{-1, 0.5, true, true}, "Poisson's ratio.");
+  b.num("grains.restitution", "", "0.5", Range{0, 1, true, false},
+        "Normal coefficient of restitution at grains.impact_speed.");
+  b.num("grains.friction_angle_deg", "deg", "30", Range{0, 90, false, true},
+        "Dynamic friction angle psi (Coulomb limit tan psi F_n).");
+  b.num("grains.impact_speed", "m/s", "10", kPositive,
+        "Largest impact speed expected; sets the Hertz contact time and so the DEM step.");
+  b.list("grains.list", "Explicit grains (in addition to generated ones).");
+  b.integer("grains.list[].id", std::nullopt, kNonNegative, "Stable id, unique in the run.");
+  b.vec3("grains.list[].position", "m", std::nullopt, "Initial centre.");
+  b.num("grains.list[].radius", "m", std::nullopt, kPositive, "Radius.");
+  b.vec3("grains.list[].velocity", "m/s", "[0, 0, 0]", "Initial velocity.");
+  b.vec3("grains.list[].angular_velocity", "rad/s", "[0, 0, 0]", "Initial angular velocity.");
+}
+
+void declare_barrier(Builder& b) {
+  b.section("barrier",
+            "The flexible barrier, solved by the shell role. Leave it out for a run without "
+            "barrier: no shell_solver is launched.");
+  b.section("barrier.mesh", "Geometry of the barrier's control mesh.");
+  b.choice("barrier.mesh.type", "half_disc", {"half_disc", "obj"},
+           "Generated half disc spanning the channel, or a triangle mesh from an OBJ file.");
+  b.str("barrier.mesh.file", "", "OBJ file (type obj), relative to the scene file.");
+  b.vec3("barrier.mesh.center", "m", "[0, 0, 0]",
+         "Centre of the half disc; the disc lies in the plane x = center.x, below z = center.z.");
+  b.num("barrier.mesh.radius", "m", "4", kPositive, "Radius of the half disc.");
+  b.num("barrier.mesh.spacing", "m", "0.3", kPositive,
+        "Node spacing of the generated mesh; grains smaller than it pass through.");
+  b.section("barrier.material", "Equivalent shell material of the net.");
+  b.num("barrier.material.young_modulus", "Pa", "2.6e8", kPositive, "Young's modulus E_s.");
+  b.num("barrier.material.poisson_ratio", "", "0.3", Range{-1, 0.5, true, true}, "nu_s.");
+  b.num("barrier.material.thickness", "m", "0.01", kPositive, "Shell thickness h_s.");
+  b.num("barrier.material.density", "kg/m^3", "7850", kPositive, "Shell mass density.");
+}
+
+void declare_solvers(Builder& b) {
+  b.section("solvers", "Which executable plays each role, and how long to wait for it.");
+  b.num("solvers.timeout", "s", "60", kPositive,
+        "Longest wait for a solver's reply before the run is stopped as hung.");
+  b.num("solvers.startup_timeout", "s", "30", kPositive,
+        "Longest wait for a launched solver to connect and say Hello.");
+  for (const char* role : {"lbm", "dem", "shell"}) {
+    std::string p = std::string("solvers.") + role;
+    b.section(p, std::string("The program playing the ") + role + " role.");
+    b.str(p + ".command", std::string(role) + "_solver",
+          "Executable and arguments (split at spaces). A bare name is looked up beside the "
+          "orchestrator first, then on PATH; a relative path is relative to the scene file.");
+    b.opaque(p + ".options", "Options for the program itself (substitutes read theirs here).");
+  }
+}
+
+void declare_coupling(Builder& b) {
+  b.section("coupling", "How the solvers are kept in lockstep.");
+  b.choice("coupling.schedule", "sequential", {"sequential", "concurrent"},
+           "sequential: the DEM waits for the window's hydrodynamic loads. concurrent: the loads "
+           "act one window late, so the LBM and the DEM/shell pair compute at the same time.");
+  b.integer("coupling.window_lbm_steps", "1", Range{1, 1e6},
+            "LBM steps per coupling window.");
+  b.num("coupling.window", "s", "0", kNonNegative,
+        "Window length when no LBM runs; 0 takes the DEM (or shell) step times "
+        "coupling.dem_steps_per_exchange.");
+  b.integer("coupling.dem_steps_per_exchange", "10", Range{1, 1e6},
+            "DEM steps between two DEM/shell exchanges.");
+}
+
+Schema build() {
+  Schema s;
+  Builder b{s};
+  declare_run(b);
+  declare_fluid(b);
+  declare_grains(b);
+  declare_barrier(b);
+  declare_solvers(b);
+  declare_coupling(b);
+  return s;
+}
+
+}  // namespace
+
+const Schema& scene_schema() {
+  static const Schema schema = build();
+  return schema;
+}
+
+}  // namespace dfb::scene
