@@ -1,10 +1,25 @@
 # common/: what every process shares. One library per subfolder, so a solver links only what
 # it uses.
 
-add_library(dfb_common_base STATIC log/log.cpp data/bulk.cpp)
+add_library(dfb_common_base STATIC log/log.cpp data/bulk.cpp coupling/plan.cpp)
 target_include_directories(dfb_common_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dfb_common_base PUBLIC fmt::fmt PRIVATE spdlog::spdlog dfb_warnings)
 
 add_library(dfb_scene STATIC scene/schema.cpp scene/scene_keys.cpp scene/scene.cpp
                              scene/validate.cpp scene/reference.cpp)
 target_link_libraries(dfb_scene PUBLIC dfb_common_base PRIVATE yaml-cpp dfb_warnings)
+
+add_library(dfb_protocol STATIC transport/socket.cpp protocol/envelope.cpp protocol/payload.cpp)
+target_link_libraries(dfb_protocol PUBLIC dfb_common_base dfb_proto PRIVATE PkgConfig::ZMQ
+                                          dfb_warnings)
+
+add_library(dfb_io STATIC io/series.cpp run/progress.cpp)
+target_link_libraries(dfb_io PUBLIC dfb_common_base PRIVATE hdf5::hdf5 dfb_warnings)
+target_include_directories(dfb_io PRIVATE ${HDF5_INCLUDE_DIRS})
+
+# The participant library: a solver = physics + one adapter (participant/solver.hpp).
+add_library(dfb_participant STATIC participant/solver.cpp participant/serve.cpp
+                                   participant/standalone.cpp participant/main.cpp)
+target_link_libraries(dfb_participant PUBLIC dfb_common_base
+                      PRIVATE dfb_protocol dfb_scene dfb_io CLI11::CLI11 nlohmann_json::nlohmann_json
+                              dfb_warnings)

@@ -1,0 +1,40 @@
+// The command line every solver and substitute shares:
+//   <program> connect --endpoint E --role R --run-id ID   (launched by the orchestrator)
+//   <program> run SCENE [--out DIR]                        (standalone, scenes needing only it)
+//   <program> check SCENE                                  (validate the scene for this program)
+// so a solver's main() is one call: return participant::main(argc, argv, info, factory).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace dfb::participant {
+
+class Solver;
+
+struct ProgramInfo {
+  std::string name;          // "rigid_barrier"
+  std::string default_role;  // the role it plays standalone: "lbm", "dem" or "shell"
+  std::string summary;       // one line for --help
+};
+
+using Factory = std::function<std::unique_ptr<Solver>()>;
+
+int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory);
+
+struct ServeOptions {
+  std::string endpoint, role, run_id;
+  double idle_timeout_s = 600;  // exit if the orchestrator says nothing for this long
+};
+
+// The protocol loop (serve.cpp): Hello, then answer Configure, Advance, Checkpoint, Restore
+// until Shutdown. Returns the process exit code.
+int serve(Solver& solver, const ServeOptions& options);
+
+// The standalone loop (standalone.cpp): configure from the scene, plan the windows as the
+// orchestrator would for this role alone, advance to the end, write series.h5 and report.json.
+int run_standalone(Solver& solver, const ProgramInfo& info, const std::string& scene_file,
+                   const std::string& out_dir);
+
+}  // namespace dfb::participant
