@@ -7,6 +7,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# All programs land in one folder, so the orchestrator finds the solvers beside itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -36,7 +38,7 @@ endif()
 
 # Every component folder that exists is built; the folders are independent so that solvers can
 # be developed on their own branches without touching this file.
-foreach(dir proto common lbm_solver dem_solver shell_solver orchestrator tests bench)
+foreach(dir proto common lbm_solver dem_solver shell_solver substitutes orchestrator tests bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
