@@ -221,6 +221,7 @@ class Run {
         s.version = p.program_version;
         s.command = commands_[role];
         s.exit = p.child ? p.child->status_text() : "not started";
+        s.pid = p.child ? p.child->pid() : 0;
         s.timing = p.timing;
         s.waiting = std::max(0.0, report_.loop_seconds - p.timing.busy);
         s.plan = !report_.plan ? nullptr : role == "lbm" ? &plan_.lbm

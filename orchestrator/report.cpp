@@ -66,6 +66,7 @@ std::string report_json(const ReportData& d) {
               {"version", s.version},
               {"command", s.command},
               {"exit", s.exit},
+              {"pid", s.pid},
               {"wall", {{"compute", s.timing.compute},
                         {"exchange", s.timing.exchange},
                         {"waiting", s.waiting},

@@ -13,6 +13,7 @@ namespace dfb::orchestrator {
 
 struct SolverSummary {
   std::string role, program, version, command, exit;
+  int pid = 0;
   Timing timing;
   double waiting = 0;  // s, run wall time minus busy time: idle while the others computed
   const coupling::RolePlan* plan = nullptr;

@@ -10,7 +10,7 @@
 //     which the dem side applies held constant over the window.
 // Options (solvers.<role>.options): mass, position, velocity, stiffness, rest_length, dt, and
 // fault injection for tests: fail_at_window (send Error), crash_at_window (abort),
-// hang_at_window (stop answering), exit_at_window (exit 0 mid-run).
+// hang_at_window (stop answering), exit_at_window (exit 0 mid-run), kill_at_window (SIGKILL).
 #include <fmt/format.h>
 #include <signal.h>
 #include <unistd.h>
@@ -44,7 +44,8 @@ class CoupledMass : public participant::Solver {
                             {"rest_length", "m, spring length at rest"},
                             {"dt", "s, own stable step"}, {"fail_at_window", "send Error"},
                             {"crash_at_window", "abort()"}, {"hang_at_window", "stop answering"},
-                            {"exit_at_window", "exit(0) mid-run"}});
+                            {"exit_at_window", "exit(0) mid-run"},
+                            {"kill_at_window", "raise SIGKILL"}});
     mass_ = o.required_number("mass");
     x_ = o.required_number("position");
     v_ = o.number("velocity", 0);
@@ -55,6 +56,7 @@ class CoupledMass : public participant::Solver {
     crash_at_ = o.number("crash_at_window", -1);
     hang_at_ = o.number("hang_at_window", -1);
     exit_at_ = o.number("exit_at_window", -1);
+    kill_at_ = o.number("kill_at_window", -1);
     if (!(mass_ > 0)) throw SceneError(node.where("options") + ".mass: must be positive");
     if (role_ == "dem") {
       initial.has_grains = true;
@@ -83,6 +85,7 @@ class CoupledMass : public participant::Solver {
     const double window = static_cast<double>(w);
     if (window == fail_at_) throw SolverError("injected failure (fail_at_window)", "window");
     if (window == crash_at_) std::abort();
+    if (window == kill_at_) ::raise(SIGKILL);
     if (window == exit_at_) std::exit(0);
     if (window == hang_at_)
       while (true) std::this_thread::sleep_for(std::chrono::seconds(1));
@@ -173,7 +176,7 @@ class CoupledMass : public participant::Solver {
 
   std::string role_;
   double mass_ = 1, x_ = 0, v_ = 0, k_ = 0, rest_ = 0, dt_ = 1e-3, hydro_ = 0;
-  double fail_at_ = -1, crash_at_ = -1, hang_at_ = -1, exit_at_ = -1;
+  double fail_at_ = -1, crash_at_ = -1, hang_at_ = -1, exit_at_ = -1, kill_at_ = -1;
 };
 
 }  // namespace
