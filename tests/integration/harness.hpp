@@ -1,0 +1,94 @@
+// Helpers of the integration tests: run the real programs as processes, write scene variants,
+// read run reports.
+#pragma once
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace dfb::testing {
+
+inline std::string bin(const std::string& program) { return std::string(DFB_BIN_DIR) + "/" + program; }
+inline std::string scene_path(const std::string& name) {
+  return std::string(DFB_SCENES_DIR) + "/" + name;
+}
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A fresh directory for one test's run.
+inline std::string fresh_dir(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("dfb-test-" + name + "-" +
+                                                       std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+// Writes the scene `base` with each "key: old" line replaced as given (first match wins).
+inline std::string scene_variant(const std::string& base, const std::string& out_path,
+                                 const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = read_file(scene_path(base));
+  for (const auto& [from, to] : edits) {
+    auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("scene_variant: no '" + from + "'");
+    text.replace(at, from.size(), to);
+  }
+  std::ofstream(out_path) << text;
+  return out_path;
+}
+
+struct Process {
+  pid_t pid = -1;
+  int wait() {
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  }
+};
+
+// Starts `argv` with stdout+stderr to `log`.
+inline Process start(const std::vector<std::string>& argv, const std::string& log) {
+  Process p;
+  p.pid = ::fork();
+  if (p.pid == 0) {
+    int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  return p;
+}
+
+inline int run(const std::vector<std::string>& argv, const std::string& log) {
+  return start(argv, log).wait();
+}
+
+// Runs `orchestrator run SCENE --out DIR --quiet`; returns the exit code.
+inline int orchestrate(const std::string& scene, const std::string& out) {
+  return run({bin("orchestrator"), "run", scene, "--out", out, "--quiet"}, out + ".log");
+}
+
+inline nlohmann::json report(const std::string& out) {
+  return nlohmann::json::parse(read_file(out + "/report.json"));
+}
+
+inline bool alive(int pid) { return pid > 0 && ::kill(pid, 0) == 0; }
+
+}  // namespace dfb::testing
