@@ -57,16 +57,15 @@ void Peers::pump(std::chrono::milliseconds slice) {
   if (it == peers_.end()) {
     // Not one of ours: refuse, say so, and go on (never crash on a stranger's bytes).
     v1::Envelope probe;
-    std::string why = "it is not a solver of this run (roles: ";
-    for (const auto& [role, p] : peers_) why += role + " ";
-    why += ")";
+    std::string why;
     try {
       protocol::open_unsequenced(in.data(), in.size(), run_id_, in.peer, probe);
+      why = fmt::format("refused a message of {} bytes from '{}': not a solver of this run",
+                        in.size(), in.peer);
     } catch (const ProtocolError& e) {
       why = e.what();
     }
-    log::warn(fmt::format("refused a message of {} bytes from unknown peer '{}': {}", in.size(),
-                          in.peer, why));
+    log::warn(why);
     return;
   }
   Peer& p = *it->second;
@@ -141,7 +140,7 @@ void Peers::shutdown_all(const std::string& reason) {
     } catch (const RunFailure&) {
     }
   }
-  const auto until = Clock::now() + std::chrono::seconds(5);
+  const auto until = Clock::now() + std::chrono::seconds(3);
   for (auto& [role, p] : peers_) {
     if (!p->child) continue;
     while (!p->child->exited() && Clock::now() < until) {
