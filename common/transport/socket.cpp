@@ -42,7 +42,12 @@ zmq::message_t serialize(const google::protobuf::MessageLite& message) {
 
 bool poll_in(zmq::socket_t& socket, std::chrono::milliseconds timeout) {
   zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
-  return zmq::poll(&item, 1, timeout) > 0;
+  try {
+    return zmq::poll(&item, 1, timeout) > 0;
+  } catch (const zmq::error_t& e) {
+    if (e.num() == EINTR) return false;  // a signal: the caller checks its stop flag and retries
+    throw ProtocolError(std::string("poll failed: ") + e.what());
+  }
 }
 
 }  // namespace
