@@ -19,7 +19,8 @@ target_include_directories(dfb_io PRIVATE ${HDF5_INCLUDE_DIRS})
 
 # The participant library: a solver = physics + one adapter (participant/solver.hpp).
 add_library(dfb_participant STATIC participant/solver.cpp participant/serve.cpp
-                                   participant/standalone.cpp participant/main.cpp)
+                                   participant/standalone.cpp participant/main.cpp
+                                   participant/unavailable.cpp)
 target_link_libraries(dfb_participant PUBLIC dfb_common_base
                       PRIVATE dfb_protocol dfb_scene dfb_io CLI11::CLI11 nlohmann_json::nlohmann_json
                               dfb_warnings)

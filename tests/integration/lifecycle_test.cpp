@@ -35,7 +35,7 @@ TEST(Lifecycle, WholeRunCompletesAndReportsTimeSteps) {
   for (const auto& s : r["solvers"]) {
     EXPECT_EQ(s["exit"], "exited with status 0");
     EXPECT_EQ(s["time_step"]["criterion"], "coupled_mass option dt");
-    EXPECT_EQ(s["wall"]["requests"].get<int>(), 202);  // Hello, Configured, 200 Reports
+    EXPECT_EQ(s["wall"]["requests"].get<int>(), 200);  // one Report per window
   }
   EXPECT_TRUE(std::filesystem::exists(out + "/series.h5"));
   EXPECT_THAT(read_file(out + "/report.txt"), HasSubstr("margin dt/stable = 1.000"));

@@ -1,0 +1,87 @@
+// rigid_barrier: a substitute for the shell role. Its contact points (the barrier section's
+// generated half disc, or the vertices of an OBJ mesh) never move; it reports the loads they
+// receive: total force, the largest nodal force, how many nodes are loaded, and the impulse.
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "common/error/error.hpp"
+#include "common/participant/main.hpp"
+#include "common/participant/solver.hpp"
+#include "common/scene/scene.hpp"
+#include "substitutes/geometry.hpp"
+#include "substitutes/options.hpp"
+
+namespace {
+using namespace dfb;
+
+class RigidBarrier : public participant::Solver {
+ public:
+  std::string program() const override { return "rigid_barrier"; }
+
+  participant::TimeStep configure(const participant::ConfigureContext& ctx,
+                                  data::Payload& initial) override {
+    auto root = ctx.scene.root();
+    auto opts = root.section("solvers").section(ctx.role);
+    substitutes::Options no_options(opts.opaque_yaml("options"), opts.where("options"), {});
+    auto mesh = root.section("barrier").section("mesh");
+    if (mesh.string("type") == "half_disc") {
+      nodes_ = substitutes::half_disc(mesh.vec3("center"), mesh.number("radius"),
+                                      mesh.number("spacing"));
+    } else {
+      std::filesystem::path file = mesh.string("file");
+      if (file.empty()) throw SceneError(mesh.where("file") + ": an OBJ file is needed for type obj");
+      if (file.is_relative()) file = std::filesystem::path(ctx.scene.file()).parent_path() / file;
+      nodes_ = substitutes::obj_nodes(file.string());
+    }
+    initial.has_nodes = true;
+    initial.nodes = nodes_;
+    // A rigid body has no stability limit of its own: one step per interval is exact.
+    stable_ = {root.section("run").number("duration"), "rigid: no stability limit (run.duration)"};
+    return stable_;
+  }
+
+  void advance(const participant::Interval& iv, const data::Payload& in,
+               data::Payload& out) override {
+    double f[3] = {0, 0, 0}, largest = 0;
+    std::size_t loaded = 0;
+    if (in.has_node_loads) {
+      for (std::size_t i = 0; i < in.node_loads.size(); ++i) {
+        const double* n = &in.node_loads.force[3 * i];
+        const double mag = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (int d = 0; d < 3; ++d) f[d] += n[d];
+        largest = std::max(largest, mag);
+        loaded += mag > 0;
+      }
+    }
+    for (int d = 0; d < 3; ++d) impulse_[d] += f[d] * iv.length();
+    figures_ = {{"force_x", f[0]},
+                {"force_y", f[1]},
+                {"force_z", f[2]},
+                {"force", std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])},
+                {"largest_node_force", largest},
+                {"loaded_nodes", static_cast<double>(loaded)},
+                {"impulse_x", impulse_[0]},
+                {"nodes", static_cast<double>(nodes_.size())}};
+    out.has_nodes = true;
+    out.nodes = nodes_;
+  }
+
+  participant::Diagnostics report() override { return {stable_, figures_}; }
+
+ private:
+  data::ContactNodes nodes_;
+  participant::TimeStep stable_;
+  double impulse_[3] = {0, 0, 0};
+  std::map<std::string, double> figures_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return dfb::participant::main(
+      argc, argv,
+      {"rigid_barrier", "shell",
+       "substitute for the shell role: fixed contact points, reports the loads they receive"},
+      [] { return std::make_unique<RigidBarrier>(); });
+}
