@@ -1,0 +1,86 @@
+// Integration tests of the substitutes, over the real protocol, and of the command line that
+// every program shares.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "tests/integration/harness.hpp"
+
+namespace {
+using namespace dfb::testing;
+using ::testing::HasSubstr;
+
+// A grain of radius r moving at v into a fixed point from first touch at t = 0 overlaps by
+// xi = v t and pushes the point with the paper's Hertz force F = K sqrt(r) xi^1.5, K = (2/3) E /
+// (1 - nu^2); the impulse up to T is K sqrt(r) v^1.5 T^2.5 / 2.5. prescribed_grains integrates it
+// with the midpoint rule in steps dt: relative error about (5/32)(dt/T)^2 = 2e-4 here, so 1e-3.
+TEST(Substitutes, RigidBarrierReceivesTheHertzImpulse) {
+  std::string out = fresh_dir("single");
+  ASSERT_EQ(orchestrate(scene_path("substitutes_single_contact.yaml"), out), 0)
+      << read_file(out + ".log");
+  auto r = report(out);
+  const double T = r["plan"]["windows"].get<double>() * r["plan"]["window_dt"].get<double>();
+  const double K = 2.0 / 3.0 * 1e9 / (1 - 0.3 * 0.3), radius = 0.2, v = 1.0;
+  const double exact = K * std::sqrt(radius) * std::pow(v, 1.5) * std::pow(T, 2.5) / 2.5;
+  const double got = r["final_figures"]["shell.impulse_x"].get<double>();
+  EXPECT_NEAR(got / exact, 1.0, 1e-3) << "impulse " << got << " vs " << exact;
+  EXPECT_EQ(r["final_figures"]["shell.nodes"].get<double>(), 1.0);
+  EXPECT_EQ(r["final_figures"]["shell.loaded_nodes"].get<double>(), 1.0);
+  // The time step the DEM role chose, and why, is in the report.
+  for (const auto& s : r["solvers"]) {
+    if (s["role"] == "dem") {
+      EXPECT_EQ(s["time_step"]["criterion"], "Hertz contact time at grains.impact_speed / 20");
+    }
+  }
+  std::printf("impulse %.6g N s, closed form %.6g N s, relative error %.2e\n", got, exact,
+              got / exact - 1);
+}
+
+TEST(Substitutes, StandaloneRunOfOneProgram) {
+  std::string out = fresh_dir("standalone");
+  ASSERT_EQ(run({bin("rigid_barrier"), "run", scene_path("substitutes_single_contact.yaml"),
+                 "--out", out},
+                out + ".log"),
+            0)
+      << read_file(out + ".log");
+  auto r = report(out);
+  EXPECT_EQ(r["mode"], "standalone");
+  EXPECT_EQ(r["program"], "rigid_barrier");
+  EXPECT_TRUE(std::filesystem::exists(out + "/series.h5"));
+}
+
+TEST(Substitutes, EveryProgramHasHelp) {
+  for (const char* p : {"orchestrator", "lbm_solver", "dem_solver", "shell_solver",
+                        "rigid_barrier", "prescribed_grains", "coupled_mass"}) {
+    std::string log = fresh_dir("help") + "/log";
+    EXPECT_EQ(run({bin(p), "--help"}, log), 0) << p;
+    EXPECT_THAT(read_file(log), HasSubstr("Usage:")) << p;
+  }
+}
+
+// A role whose physics is not there refuses the scene and says what to use instead.
+TEST(Substitutes, SolverWithoutPhysicsRefusesClearly) {
+  std::string dir = fresh_dir("refuse");
+  std::string scene = scene_variant("substitutes_single_contact.yaml", dir + "/s.yaml",
+                                    {{"shell: {command: rigid_barrier}", "shell: {command: shell_solver}"},
+                                     {"file: single_vertex.obj", "file: " + scene_path("single_vertex.obj")}});
+  EXPECT_EQ(orchestrate(scene, dir + "/out"), 1);
+  EXPECT_THAT(report(dir + "/out")["status"].get<std::string>(),
+              HasSubstr("shell_solver cannot run this scene: the shell physics (issue #6) is not "
+                        "implemented in this build yet. To run the scene now, set "
+                        "solvers.shell.command to rigid_barrier"));
+}
+
+// Every scene shipped in scenes/ runs (they are short by design).
+TEST(Scenes, EveryShippedSceneRuns) {
+  for (const auto& entry : std::filesystem::directory_iterator(DFB_SHIPPED_SCENES_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::string out = fresh_dir("scene-" + entry.path().stem().string());
+    EXPECT_EQ(orchestrate(entry.path().string(), out), 0)
+        << entry.path() << "\n" << read_file(out + ".log");
+  }
+}
+
+}  // namespace
