@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "common/run/memory.hpp"
 #include "common/error/error.hpp"
 #include "common/log/log.hpp"
 #include "common/scene/reference.hpp"
@@ -18,6 +19,7 @@ Roles roles_of(const scene::Scene& scene);
 
 int main(int argc, char** argv) {
   using namespace dfb;
+  dfb::run::keep_large_allocations_mapped();
   log::set_program("orchestrator");
   CLI::App app{"orchestrator: runs a debris-flow / flexible-barrier scene as a co-simulation of "
                "separate solver processes (lbm_solver, dem_solver, shell_solver or substitutes) "

@@ -1,3 +1,4 @@
+#include "common/run/memory.hpp"
 #include "common/participant/main.hpp"
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,7 @@
 namespace dfb::participant {
 
 int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory) {
+  dfb::run::keep_large_allocations_mapped();
   log::set_program(info.name);
   CLI::App app{fmt::format("{}: {}", info.name, info.summary), info.name};
   app.set_version_flag("--version", std::string(kVersion));

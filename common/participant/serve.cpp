@@ -40,7 +40,7 @@ class Server {
                                options_.idle_timeout_s));
         return 3;
       }
-      v1::Envelope env;
+      v1::Envelope& env = incoming_;  // reused: its arrays keep their capacity between windows
       try {
         session_.open(in.data(), in.size(), env);
       } catch (const ProtocolError& e) {
@@ -132,7 +132,8 @@ class Server {
     solver_.advance(iv, inputs_, outputs_);
     Diagnostics d = solver_.report();
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    v1::Envelope reply;
+    v1::Envelope& reply = outgoing_;
+    reply.Clear();
     auto* r = reply.mutable_report();
     r->set_window(a.window());
     r->set_exchange(a.exchange());
@@ -168,6 +169,7 @@ class Server {
   protocol::Session session_;
   std::optional<scene::Scene> scene_;
   data::Payload inputs_, outputs_;
+  v1::Envelope incoming_, outgoing_;
   bool failed_ = false;
 };
 
