@@ -76,6 +76,7 @@ void write_column(hid_t group, const std::string& name, const std::vector<double
 
 void Series::write_hdf5(const std::string& path) const {
   const std::string tmp = path + ".tmp";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions, not dumps
   hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error(fmt::format("{}: cannot create the file", tmp));
   try {

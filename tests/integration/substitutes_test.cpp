@@ -73,6 +73,12 @@ TEST(Substitutes, SolverWithoutPhysicsRefusesClearly) {
                         "solvers.shell.command to rigid_barrier"));
 }
 
+TEST(Scenes, CheckListsTheSolversAScenesNeeds) {
+  std::string log = fresh_dir("check") + "/log";
+  EXPECT_EQ(run({bin("orchestrator"), "check", scene_path("two_masses_lbm_dem.yaml")}, log), 0);
+  EXPECT_THAT(read_file(log), HasSubstr("valid; solvers: lbm dem; couplings: lbm-dem"));
+}
+
 // Every scene shipped in scenes/ runs (they are short by design).
 TEST(Scenes, EveryShippedSceneRuns) {
   for (const auto& entry : std::filesystem::directory_iterator(DFB_SHIPPED_SCENES_DIR)) {
