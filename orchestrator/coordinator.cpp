@@ -8,17 +8,21 @@
 #include <ctime>
 #include <filesystem>
 #include <random>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/coupling/plan.hpp"
 #include "common/error/error.hpp"
 #include "common/io/series.hpp"
+#include "common/io/state_file.hpp"
 #include "common/log/log.hpp"
 #include "common/protocol/envelope.hpp"
 #include "common/run/progress.hpp"
 #include "common/scene/scene.hpp"
 #include "common/transport/socket.hpp"
 #include "messages.pb.h"
+#include "orchestrator/checkpoint.hpp"
 #include "orchestrator/peers.hpp"
 #include "orchestrator/report.hpp"
 #include "orchestrator/window_loop.hpp"
@@ -91,13 +95,26 @@ class Run {
     auto root = scene_.root();
     report_.run_name = root.section("run").string("name");
     report_.scene_file = scene_.file();
-    report_.run_id = make_run_id();
-    report_.out_dir = options_.out_dir.empty() ? default_out_dir(report_.run_name) : options_.out_dir;
-    fs::create_directories(report_.out_dir);
-    ::chmod(report_.out_dir.c_str(), 0700);  // the ipc socket inside is the user's alone
+    scene_sha_ = io::sha256_text(scene_.text());
+    checkpoint_every_ = options_.checkpoint_every >= 0
+                            ? static_cast<std::uint64_t>(options_.checkpoint_every)
+                            : static_cast<std::uint64_t>(root.section("run").integer("checkpoint_every"));
+    checkpoint_keep_ = static_cast<std::size_t>(root.section("run").integer("checkpoint_keep"));
     int code = 0;
     try {
+      if (options_.resume_dir.empty()) {
+        report_.run_id = make_run_id();
+        report_.out_dir =
+            options_.out_dir.empty() ? default_out_dir(report_.run_name) : options_.out_dir;
+        fs::create_directories(report_.out_dir);
+        ::chmod(report_.out_dir.c_str(), 0700);  // the ipc socket inside is the user's alone
+        write_run_file();
+      } else {
+        report_.out_dir = options_.resume_dir;
+        pick_checkpoint();
+      }
       start();
+      if (resume_) restore();
       loop();
       report_.completed = true;
       peers_->shutdown_all("run completed");
@@ -193,14 +210,21 @@ class Run {
     for (const char* f : {"barrier_force", "barrier_force_x", "barrier_force_y", "barrier_force_z"})
       series_.set_unit(f, "N");
     series_.set_unit("stable_dt", "s");
-    series_.set_unit("compute_seconds", "s");
     auto t0 = Clock::now();
     WindowLoop wl(*peers_, plan_, roles_.lbm, roles_.dem, roles_.shell, timeout_, g_stop_signal);
     wl.set_initial(state_.initial);
+    std::uint64_t first = 0;
+    if (resume_) {
+      wl.load(resume_state_);
+      series_.load(resume_state_);
+      first = resume_manifest_.window;
+    }
     run::Progress progress("orchestrator", plan_.windows, plan_.end_time(), options_.progress);
     const double output_interval = scene_.root().section("run").number("output_interval");
     std::uint64_t next_output = 1;
-    for (std::uint64_t w = 0; w < plan_.windows; ++w) {
+    while (output_interval > 0 && next_output * output_interval <= plan_.time(first) * (1 + 1e-12))
+      ++next_output;
+    for (std::uint64_t w = first; w < plan_.windows; ++w) {
       peers_->current_window = w;
       const double t_end = plan_.time(w + 1);
       bool fields = w + 1 == plan_.windows;
@@ -211,10 +235,120 @@ class Run {
       wl.advance_window(w, fields, series_);
       report_.windows_done = w + 1;
       progress.update(w + 1, t_end);
+      if (checkpoint_every_ > 0 && (w + 1) % checkpoint_every_ == 0 && w + 1 < plan_.windows)
+        take_checkpoint(w + 1, wl);
     }
     progress.finish(plan_.windows, plan_.end_time());
     report_.loop_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     report_.final_figures = wl.last_figures();
+  }
+
+  // RUN_DIR/run.json: what `resume` needs to relaunch the run.
+  void write_run_file() {
+    nlohmann::json j = {{"run_id", report_.run_id},
+                        {"scene", fs::absolute(scene_.file()).string()},
+                        {"scene_sha256", scene_sha_}};
+    std::ofstream(report_.out_dir + "/run.json") << j.dump(2) << "\n";
+  }
+
+  void take_checkpoint(std::uint64_t window, const WindowLoop& wl) {
+    const std::string final_dir = checkpoint_folder(report_.out_dir, window);
+    const std::string dir = final_dir + ".tmp";
+    fs::remove_all(dir);
+    std::vector<std::string> files;
+    for (const auto& role : roles_.list()) {
+      fs::create_directories(dir + "/" + role);
+      v1::Envelope env;
+      env.mutable_checkpoint()->set_directory(fs::absolute(dir + "/" + role).string());
+      env.mutable_checkpoint()->set_window(window);
+      peers_->send(role, env, fmt::format("CheckpointDone for window {}", window));
+    }
+    Manifest m;
+    m.window = window;
+    m.run_id = report_.run_id;
+    m.scene_sha256 = scene_sha_;
+    for (const auto& role : roles_.list()) {
+      auto env = peers_->await(role, v1::Envelope::kCheckpointDone, timeout_, g_stop_signal);
+      for (const auto& f : env->checkpoint_done().files()) files.push_back(role + "/" + f.path());
+      const Peer& p = peers_->at(role);
+      m.programs[role] = p.program + " " + p.program_version;
+    }
+    try {
+      io::State state;
+      wl.save(state);
+      series_.save(state);
+      state.integers["window"] = {window};
+      io::write_state(dir + "/orchestrator.h5", state);
+      files.push_back("orchestrator.h5");
+      write_manifest(dir, m, files);
+      fs::rename(dir, final_dir);
+      prune_checkpoints(report_.out_dir, checkpoint_keep_);
+    } catch (const std::exception& e) {
+      throw RunFailure(fmt::format("checkpoint of window {} failed: {}; the previous checkpoints "
+                                   "are intact",
+                                   window, e.what()));
+    }
+    log::info(fmt::format("checkpoint of window {} in {}", window, final_dir));
+  }
+
+  // Newest complete checkpoint whose files match their checksums and whose scene and programs
+  // match this run; each refused one is named with the reason.
+  void pick_checkpoint() {
+    auto folders = checkpoint_folders(report_.out_dir);
+    for (const auto& folder : folders) {
+      Manifest m;
+      std::string problem = check_checkpoint(folder, m);
+      if (problem.empty() && m.scene_sha256 != scene_sha_)
+        problem = fmt::format("{}: taken with another scene (the scene file {} changed since)",
+                              folder, scene_.file());
+      if (!problem.empty()) {
+        log::warn("refused checkpoint " + problem);
+        continue;
+      }
+      resume_ = true;
+      resume_folder_ = folder;
+      resume_manifest_ = m;
+      report_.run_id = m.run_id;
+      try {
+        resume_state_ = io::read_state(folder + "/orchestrator.h5");
+      } catch (const std::exception& e) {
+        throw RunFailure(e.what());
+      }
+      report_.resumed_from = m.window;
+      log::info(fmt::format("resuming from {} (window {})", folder, m.window));
+      return;
+    }
+    throw RunFailure(fmt::format("{}: no complete, valid checkpoint to resume from{}",
+                                 report_.out_dir,
+                                 folders.empty() ? " (none was written: see run.checkpoint_every)"
+                                                 : ""));
+  }
+
+  void restore() {
+    for (const auto& role : roles_.list()) {
+      const Peer& p = peers_->at(role);
+      auto it = resume_manifest_.programs.find(role);
+      const std::string now = p.program + " " + p.program_version;
+      if (it == resume_manifest_.programs.end() || it->second != now)
+        throw RunFailure(fmt::format("checkpoint {} was written by {} for role {}, now {} plays "
+                                     "it; resume with the same programs",
+                                     resume_folder_,
+                                     it == resume_manifest_.programs.end() ? "nothing" : it->second,
+                                     role, now));
+      v1::Envelope env;
+      auto* r = env.mutable_restore();
+      r->set_directory(fs::absolute(resume_folder_ + "/" + role).string());
+      r->set_window(resume_manifest_.window);
+      for (const auto& f : resume_manifest_.files)
+        if (f.path.starts_with(role + "/")) {
+          auto* file = r->add_files();
+          file->set_path(f.path.substr(role.size() + 1));
+          file->set_sha256(f.sha256);
+        }
+      peers_->send(role, env, "RestoreDone");
+    }
+    for (const auto& role : roles_.list())
+      peers_->await(role, v1::Envelope::kRestoreDone, timeout_, g_stop_signal);
   }
 
   void finish() {
@@ -257,9 +391,35 @@ class Run {
   } state_;
   io::Series series_;
   ReportData report_;
+  std::string scene_sha_;
+  std::uint64_t checkpoint_every_ = 0;
+  std::size_t checkpoint_keep_ = 2;
+  bool resume_ = false;
+  std::string resume_folder_;
+  Manifest resume_manifest_;
+  io::State resume_state_;
 };
 
 }  // namespace
+
+int resume_run(RunOptions options) {
+  install_signal_handlers();
+  const std::string run_file = options.resume_dir + "/run.json";
+  std::ifstream in(run_file);
+  if (!in) {
+    log::error(run_file + ": missing; is " + options.resume_dir + " a run directory?");
+    return 2;
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+    options.scene_file = j.at("scene").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    log::error(run_file + ": unreadable: " + e.what());
+    return 2;
+  }
+  return run_scene(options);
+}
 
 int run_scene(const RunOptions& options) {
   install_signal_handlers();

@@ -11,11 +11,18 @@ struct RunOptions {
   std::string scene_file;
   std::string out_dir;  // empty: runs/<run.name>-<date-time>
   bool progress = true;
+  long checkpoint_every = -1;  // windows; -1: the scene's run.checkpoint_every
+  std::string resume_dir;      // set by resume_run: continue this run
 };
 
 // Returns the process exit code: 0 completed, 1 failed (the report says why), 2 bad scene,
 // 130/143 interrupted.
 int run_scene(const RunOptions& options);
+
+// `orchestrator resume RUN_DIR`: relaunches the solvers of the run in RUN_DIR from its newest
+// complete and valid checkpoint (falling back to older ones, saying why each was refused) and
+// continues to the end. The outputs equal the uninterrupted run's, bit for bit.
+int resume_run(RunOptions options);
 
 // Which roles a scene needs and which couplings are active (also used by `check`).
 struct Roles {

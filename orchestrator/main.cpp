@@ -34,6 +34,13 @@ int main(int argc, char** argv) {
   run->add_option("--out", opts.out_dir, "Run directory (default runs/<run.name>-<date-time>)");
   bool quiet = false;
   run->add_flag("--quiet", quiet, "No progress line and no report on stderr");
+  run->add_option("--checkpoint-every", opts.checkpoint_every,
+                  "Windows between checkpoints (overrides run.checkpoint_every)");
+
+  orchestrator::RunOptions resume_opts;
+  auto* resume = app.add_subcommand("resume", "Continue a run from its newest complete checkpoint");
+  resume->add_option("RUN_DIR", resume_opts.resume_dir, "The run's directory")->required()->check(CLI::ExistingDirectory);
+  resume->add_flag("--quiet", quiet, "No progress line and no report on stderr");
 
   std::string check_file;
   auto* check = app.add_subcommand("check", "Validate a scene and say which solvers it needs");
@@ -42,6 +49,10 @@ int main(int argc, char** argv) {
   app.add_subcommand("schema", "Print the scene reference (docs/scene-reference.md)");
   CLI11_PARSE(app, argc, argv);
 
+  if (*resume) {
+    resume_opts.progress = !quiet;
+    return orchestrator::resume_run(resume_opts);
+  }
   if (*run) {
     opts.progress = !quiet;
     return orchestrator::run_scene(opts);

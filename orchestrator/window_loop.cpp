@@ -6,6 +6,7 @@
 
 #include "common/coupling/plan.hpp"
 #include "common/io/series.hpp"
+#include "common/io/state_file.hpp"
 #include "messages.pb.h"
 #include "orchestrator/peers.hpp"
 
@@ -60,7 +61,6 @@ struct WindowLoop::State {
     row.clear();
     for (const auto& [k, v] : r.diagnostics().figures()) row[k] = v;
     row["stable_dt"] = r.diagnostics().stable_dt();
-    row["compute_seconds"] = r.diagnostics().compute_seconds();
     return env;
   }
 
@@ -145,6 +145,43 @@ std::map<std::string, double> WindowLoop::last_figures() const {
   for (const auto& [source, row] : s_->figures)
     for (const auto& [k, v] : row) out[source + "." + k] = v;
   return out;
+}
+
+}  // namespace dfb::orchestrator
+
+namespace dfb::orchestrator {
+
+void WindowLoop::save(io::State& state) const {
+  state.bytes["grains"] = s_->grains.SerializeAsString();
+  state.bytes["grain_loads"] = s_->grain_loads.SerializeAsString();
+  state.bytes["nodes"] = s_->nodes.SerializeAsString();
+  state.bytes["node_loads"] = s_->node_loads.SerializeAsString();
+  state.integers["have_loads"] = {s_->have_grain_loads ? 1u : 0u, s_->have_node_loads ? 1u : 0u};
+  for (const auto& [source, row] : s_->figures)
+    for (const auto& [k, v] : row) state.reals["last/" + source + "/" + k] = {v};
+}
+
+void WindowLoop::load(const io::State& state) {
+  auto blob = [&](const char* name) -> const std::string& {
+    auto it = state.bytes.find(name);
+    if (it == state.bytes.end())
+      throw std::runtime_error(std::string("orchestrator state lacks ") + name);
+    return it->second;
+  };
+  if (!s_->grains.ParseFromString(blob("grains")) ||
+      !s_->grain_loads.ParseFromString(blob("grain_loads")) ||
+      !s_->nodes.ParseFromString(blob("nodes")) ||
+      !s_->node_loads.ParseFromString(blob("node_loads")))
+    throw std::runtime_error("orchestrator state: a payload does not parse");
+  const auto& have = state.integers.at("have_loads");
+  s_->have_grain_loads = have.at(0) != 0;
+  s_->have_node_loads = have.at(1) != 0;
+  for (const auto& [key, v] : state.reals) {
+    if (!key.starts_with("last/")) continue;
+    auto rest = key.substr(5);
+    auto slash = rest.find('/');
+    s_->figures[rest.substr(0, slash)][rest.substr(slash + 1)] = v.at(0);
+  }
 }
 
 }  // namespace dfb::orchestrator

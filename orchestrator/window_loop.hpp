@@ -17,6 +17,7 @@ struct Plan;
 }
 namespace dfb::io {
 class Series;
+struct State;
 }
 namespace dfb::protocol::v1 {
 class Payload;
@@ -36,6 +37,9 @@ class WindowLoop {
   // Runs window `w`; appends one row per solver (and one for the orchestrator) to `series`.
   void advance_window(std::uint64_t w, bool write_fields, io::Series& series);
   std::map<std::string, double> last_figures() const;
+  // Everything a bit-identical continuation needs (the payloads in flight), for checkpoints.
+  void save(io::State& state) const;
+  void load(const io::State& state);
 
  private:
   struct State;

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "common/error/error.hpp"
+#include "common/io/state_file.hpp"
 #include "common/participant/main.hpp"
 #include "common/participant/solver.hpp"
 #include "common/scene/scene.hpp"
@@ -91,6 +92,20 @@ class PrescribedGrains : public participant::Solver {
     }
     out.has_grains = true;
     out.grains = state_;
+  }
+
+  std::vector<std::string> capabilities() const override { return {"checkpoint"}; }
+
+  // Positions are a function of time; the state is the load held for the current window.
+  std::vector<std::string> write_checkpoint(const std::string& dir) override {
+    io::State s;
+    s.reals["held"] = {hydro_};
+    io::write_state(dir + "/prescribed_grains.h5", s);
+    return {"prescribed_grains.h5"};
+  }
+
+  void read_checkpoint(const std::string& dir, const std::vector<std::string>&) override {
+    hydro_ = io::read_state(dir + "/prescribed_grains.h5").reals.at("held").at(0);
   }
 
   participant::Diagnostics report() override {

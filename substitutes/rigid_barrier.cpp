@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/error/error.hpp"
+#include "common/io/state_file.hpp"
 #include "common/participant/main.hpp"
 #include "common/participant/solver.hpp"
 #include "common/scene/scene.hpp"
@@ -68,6 +69,21 @@ class RigidBarrier : public participant::Solver {
   }
 
   participant::Diagnostics report() override { return {stable_, figures_}; }
+
+  std::vector<std::string> capabilities() const override { return {"checkpoint"}; }
+
+  // The nodes come from the scene; the state is the impulse received so far.
+  std::vector<std::string> write_checkpoint(const std::string& dir) override {
+    io::State s;
+    s.reals["impulse"] = {impulse_[0], impulse_[1], impulse_[2]};
+    io::write_state(dir + "/rigid_barrier.h5", s);
+    return {"rigid_barrier.h5"};
+  }
+
+  void read_checkpoint(const std::string& dir, const std::vector<std::string>&) override {
+    auto v = io::read_state(dir + "/rigid_barrier.h5").reals.at("impulse");
+    for (int d = 0; d < 3; ++d) impulse_[d] = v.at(d);
+  }
 
  private:
   data::ContactNodes nodes_;

@@ -1,5 +1,7 @@
 #include "common/io/series.hpp"
 
+#include "common/io/state_file.hpp"
+
 #include <fmt/format.h>
 #include <hdf5.h>
 
@@ -52,8 +54,11 @@ void write_column(hid_t group, const std::string& name, const std::vector<double
                   const std::string& unit, const std::string& path) {
   hsize_t dims[1] = {data.size()};
   hid_t space = H5Screate_simple(1, dims, nullptr);
-  hid_t set = H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT,
+  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_obj_track_times(dcpl, false);
+  hid_t set = H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl,
                          H5P_DEFAULT);
+  H5Pclose(dcpl);
   if (set < 0) throw std::runtime_error(fmt::format("{}: cannot create dataset {}", path, name));
   if (!data.empty())
     check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
@@ -81,7 +86,10 @@ void Series::write_hdf5(const std::string& path) const {
   if (file < 0) throw std::runtime_error(fmt::format("{}: cannot create the file", tmp));
   try {
     for (const auto& [source, table] : tables_) {
-      hid_t group = H5Gcreate2(file, source.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+      H5Pset_obj_track_times(gcpl, false);
+      hid_t group = H5Gcreate2(file, source.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+      H5Pclose(gcpl);
       if (group < 0) throw std::runtime_error(fmt::format("{}: cannot create group {}", tmp, source));
       write_column(group, "time", table.time, "s", tmp);
       for (const auto& [name, col] : table.columns) {
@@ -98,6 +106,29 @@ void Series::write_hdf5(const std::string& path) const {
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw std::runtime_error(fmt::format("cannot rename {} to {}", tmp, path));
+}
+
+void Series::save(State& state) const {
+  for (const auto& [source, table] : tables_) {
+    state.reals["series/" + source + "/time"] = table.time;
+    for (const auto& [name, col] : table.columns) state.reals["series/" + source + "/" + name] = col;
+  }
+}
+
+void Series::load(const State& state) {
+  tables_.clear();
+  for (const auto& [full, values] : state.reals) {
+    if (!full.starts_with("series/")) continue;
+    const std::string key = full.substr(7);
+    auto slash = key.find('/');
+    if (slash == std::string::npos) continue;
+    Table& t = tables_[key.substr(0, slash)];
+    const std::string name = key.substr(slash + 1);
+    if (name == "time")
+      t.time = values;
+    else
+      t.columns[name] = values;
+  }
 }
 
 }  // namespace dfb::io

@@ -18,8 +18,11 @@ class Series {
   void set_unit(const std::string& figure, const std::string& unit);
   std::size_t rows(const std::string& source) const;
   const std::vector<double>* column(const std::string& source, const std::string& figure) const;
-  // Throws std::runtime_error naming the file on failure.
+  // Throws std::runtime_error naming the file on failure. No timestamps: same data, same bytes.
   void write_hdf5(const std::string& path) const;
+  // For checkpoints: every column as State::reals["series/SOURCE/FIGURE"], and back.
+  void save(struct State& state) const;
+  void load(const struct State& state);
 
  private:
   struct Table {

@@ -70,6 +70,11 @@ void declare_run(Builder& b) {
   b.num("run.output_interval", "s", "0", kNonNegative,
         "Simulated time between field outputs; 0 writes fields only at the end.");
   b.integer("run.seed", "1", kNonNegative, "Seed of every random choice (grain generation).");
+  b.integer("run.checkpoint_every", "0", kNonNegative,
+            "Windows between coordinated checkpoints (RUN_DIR/checkpoints); 0: none. "
+            "`orchestrator run --checkpoint-every N` overrides it.");
+  b.integer("run.checkpoint_keep", "2", Range{1, 1e6},
+            "How many of the newest complete checkpoints are kept.");
   b.section("gravity", "Gravity; the channel's slope tilts the gravity vector.");
   b.num("gravity.magnitude", "m/s^2", "9.81", kNonNegative, "Magnitude of gravity.");
   b.num("gravity.slope_deg", "deg", "0", Range{0, 90, false, true},

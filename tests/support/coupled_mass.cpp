@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "common/error/error.hpp"
+#include "common/io/state_file.hpp"
 #include "common/participant/main.hpp"
 #include "common/participant/solver.hpp"
 #include "common/scene/scene.hpp"
@@ -73,6 +74,26 @@ class CoupledMass : public participant::Solver {
     if (role_ == "dem") return advance_dem(iv, in, out);
     if (role_ == "shell") return advance_shell(iv, in, out);
     return advance_lbm(iv, in, out);
+  }
+
+  std::vector<std::string> capabilities() const override { return {"checkpoint"}; }
+
+  std::vector<std::string> write_checkpoint(const std::string& dir) override {
+    io::State s;
+    s.reals["state"] = {x_, v_, hydro_};
+    s.attributes["role"] = role_;
+    io::write_state(dir + "/coupled_mass.h5", s);
+    return {"coupled_mass.h5"};
+  }
+
+  void read_checkpoint(const std::string& dir, const std::vector<std::string>&) override {
+    io::State s = io::read_state(dir + "/coupled_mass.h5");
+    if (s.attributes["role"] != role_)
+      throw SolverError("checkpoint of role " + s.attributes["role"] + " given to role " + role_);
+    const auto& v = s.reals.at("state");
+    x_ = v.at(0);
+    v_ = v.at(1);
+    hydro_ = v.at(2);
   }
 
   participant::Diagnostics report() override {

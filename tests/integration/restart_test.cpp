@@ -1,0 +1,129 @@
+// Checkpoint and resume: a run killed mid-way and resumed from its newest checkpoint produces
+// the same bytes as the run straight through; damaged or mismatched checkpoints are refused,
+// naming the file and the reason, with a fall-back to the previous complete one.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "tests/integration/harness.hpp"
+
+namespace {
+using namespace dfb::testing;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+// The life-cycle pair, long enough (4000 windows) to be killed mid-way.
+std::string long_scene(const std::string& dir, const std::string& base,
+                       std::vector<std::pair<std::string, std::string>> edits) {
+  return scene_variant(base, dir + "/scene.yaml", edits);
+}
+
+void straight_then_killed_and_resumed(const std::string& tag, const std::string& scene) {
+  std::string straight = fresh_dir(tag + "-straight");
+  ASSERT_EQ(run({bin("orchestrator"), "run", scene, "--out", straight, "--quiet",
+                 "--checkpoint-every", "500"},
+                straight + ".log"),
+            0)
+      << read_file(straight + ".log");
+
+  std::string killed = fresh_dir(tag + "-killed");
+  auto proc = start({bin("orchestrator"), "run", scene, "--out", killed, "--quiet",
+                     "--checkpoint-every", "500"},
+                    killed + ".log");
+  const std::string second = killed + "/checkpoints/w000000001000";
+  for (int i = 0; i < 3000 && !fs::exists(second); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(proc.pid, SIGKILL);
+  proc.wait();
+  ASSERT_TRUE(fs::exists(second)) << read_file(killed + ".log");
+  ASSERT_FALSE(fs::exists(killed + "/report.json")) << "the run ended before it was killed";
+
+  ASSERT_EQ(run({bin("orchestrator"), "resume", killed, "--quiet"}, killed + ".resume.log"), 0)
+      << read_file(killed + ".resume.log");
+  auto r = report(killed);
+  EXPECT_GE(r["resumed_from_window"].get<int>(), 1000);
+  EXPECT_EQ(read_file(killed + "/series.h5"), read_file(straight + "/series.h5"))
+      << "resumed time series differ from the straight run";
+  EXPECT_EQ(r["final_figures"], report(straight)["final_figures"]);
+}
+
+TEST(Restart, DemShellRunKilledAndResumedIsBitIdentical) {
+  std::string dir = fresh_dir("ds");
+  straight_then_killed_and_resumed(
+      "ds", long_scene(dir, "lifecycle_dem_shell.yaml",
+                       {{"fault: none", "velocity: 0.0"}, {"duration: 0.5", "duration: 10.0"}}));
+}
+
+// The concurrent schedule has loads in flight at a window boundary: they are in the checkpoint.
+TEST(Restart, ConcurrentLbmDemRunKilledAndResumedIsBitIdentical) {
+  std::string dir = fresh_dir("lc");
+  straight_then_killed_and_resumed(
+      "lc", long_scene(dir, "two_masses_lbm_dem.yaml",
+                       {{"duration: 1.0", "duration: 16.0"},
+                        {"schedule: sequential", "schedule: concurrent"}}));
+}
+
+class Finished : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir("finished");
+    scene_ = long_scene(dir_, "lifecycle_dem_shell.yaml", {{"fault: none", "velocity: 0.0"}});
+    out_ = dir_ + "/out";
+    ASSERT_EQ(run({bin("orchestrator"), "run", scene_, "--out", out_, "--quiet",
+                   "--checkpoint-every", "50"},
+                  dir_ + "/run.log"),
+              0);
+    straight_ = read_file(out_ + "/series.h5");
+  }
+  int resume() { return run({bin("orchestrator"), "resume", out_, "--quiet"}, dir_ + "/resume.log"); }
+  std::string dir_, scene_, out_, straight_;
+};
+
+TEST_F(Finished, KeepsTheNewestTwoCheckpoints) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out_ + "/checkpoints"))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"w000000000100", "w000000000150"}));
+}
+
+TEST_F(Finished, CorruptedNewestCheckpointFallsBackToThePrevious) {
+  const std::string victim = out_ + "/checkpoints/w000000000150/dem/coupled_mass.h5";
+  std::string bytes = read_file(victim);
+  bytes[bytes.size() - 3] ^= 0x5a;
+  std::ofstream(victim, std::ios::binary) << bytes;
+  ASSERT_EQ(resume(), 0) << read_file(dir_ + "/resume.log");
+  EXPECT_THAT(read_file(dir_ + "/resume.log"),
+              HasSubstr("refused checkpoint " + victim + ": checksum "));
+  EXPECT_THAT(read_file(dir_ + "/resume.log"), HasSubstr("(corrupted)"));
+  EXPECT_EQ(report(out_)["resumed_from_window"].get<int>(), 100);
+  EXPECT_EQ(read_file(out_ + "/series.h5"), straight_);
+}
+
+TEST_F(Finished, UnfinishedCheckpointIsIgnored) {
+  fs::remove(out_ + "/checkpoints/w000000000150/manifest.json");  // as if killed mid-write
+  ASSERT_EQ(resume(), 0);
+  EXPECT_THAT(read_file(dir_ + "/resume.log"), HasSubstr("manifest.json: missing (an unfinished "
+                                                         "checkpoint?)"));
+  EXPECT_EQ(read_file(out_ + "/series.h5"), straight_);
+}
+
+TEST_F(Finished, ChangedSceneIsRefused) {
+  std::ofstream(scene_, std::ios::app) << "# edited\n";
+  EXPECT_EQ(resume(), 1);
+  EXPECT_THAT(read_file(dir_ + "/resume.log"), HasSubstr("taken with another scene"));
+  EXPECT_THAT(read_file(dir_ + "/resume.log"), HasSubstr("no complete, valid checkpoint"));
+}
+
+TEST(Restart, RunWithoutCheckpointsCannotResume) {
+  std::string out = fresh_dir("nockpt");
+  ASSERT_EQ(orchestrate(scene_path("lifecycle_grains_only.yaml"), out), 0);
+  EXPECT_EQ(run({bin("orchestrator"), "resume", out, "--quiet"}, out + ".resume.log"), 1);
+  EXPECT_THAT(read_file(out + ".resume.log"),
+              HasSubstr("no complete, valid checkpoint to resume from (none was written: see "
+                        "run.checkpoint_every)"));
+}
+
+}  // namespace
