@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -35,7 +36,13 @@ Scene Scene::from_text(const std::string& text, const std::string& file) {
     throw SceneError(fmt::format("{}:{}:{}: YAML syntax error: {}", file, e.mark.line + 1,
                                  e.mark.column + 1, e.msg));
   }
-  auto problems = validate(scene_schema(), data->root, file);
+  std::vector<std::string> problems;
+  try {
+    problems = validate(scene_schema(), data->root, file);
+  } catch (const YAML::Exception& e) {  // a construct the walker did not foresee
+    throw SceneError(fmt::format("{}:{}:{}: cannot read the scene: {}", file, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
   if (!problems.empty()) {
     std::string message = fmt::format("{}: {} problem{} in the scene:", file, problems.size(),
                                       problems.size() == 1 ? "" : "s");
@@ -112,7 +119,10 @@ double Node::number(const std::string& key) const {
 }
 
 std::int64_t Node::integer(const std::string& key) const {
-  return value(key, static_cast<int>(Type::integer)).as<std::int64_t>();
+  // Validated as a whole number, possibly written 1e3: read as a number, then convert.
+  const double v = value(key, static_cast<int>(Type::integer)).as<double>();
+  if (!(std::abs(v) < 9.2e18)) throw SceneError(fmt::format("{}: {} is too large", where(key), v));
+  return static_cast<std::int64_t>(v);
 }
 
 bool Node::boolean(const std::string& key) const {

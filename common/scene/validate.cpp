@@ -130,6 +130,12 @@ struct Walker {
     std::vector<std::string> names;
     for (const Key* c : children) names.push_back(c->name());
     for (const auto& item : n) {
+      if (!item.first.IsScalar()) {
+        problems.push_back(fmt::format("{}: a key must be a plain name, got '{}'",
+                                       at(item.first, path.empty() ? "(top level)" : path),
+                                       dump(item.first)));
+        continue;
+      }
       const std::string name = item.first.as<std::string>();
       const std::string child = path.empty() ? name : path + "." + name;
       const std::string schild = spath.empty() ? name : spath + "." + name;
