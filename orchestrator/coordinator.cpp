@@ -252,6 +252,7 @@ class Run {
   }
 
   void take_checkpoint(std::uint64_t window, const WindowLoop& wl) {
+    peers_->current_window = window;  // messages name the window boundary of the checkpoint
     const std::string final_dir = checkpoint_folder(report_.out_dir, window);
     const std::string dir = final_dir + ".tmp";
     fs::remove_all(dir);

@@ -174,6 +174,31 @@ TEST(Lifecycle, NoChildOutlivesAKilledOrchestrator) {
   for (int pid : pids) EXPECT_FALSE(alive(pid)) << "orphan " << pid;
 }
 
+// A solver stopped with SIGSTOP hangs: the deadline fires, and it is still cleaned up.
+TEST(Lifecycle, StoppedSolverHitsTheDeadlineAndIsCleanedUp) {
+  std::string dir = fresh_dir("sigstop");
+  std::string scene = scene_variant("lifecycle_dem_shell.yaml", dir + "/s.yaml",
+                                    {{"fault: none", "velocity: 0.0"},
+                                     {"duration: 0.5", "duration: 100.0"},
+                                     {"timeout: 20", "timeout: 1"}});
+  auto proc = start({bin("orchestrator"), "run", scene, "--out", dir + "/out"}, dir + "/log");
+  int dem = 0;
+  for (int i = 0; i < 500 && dem == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::string log = read_file(dir + "/log");
+    auto at = log.find("dem: coupled_mass");
+    if (at != std::string::npos) dem = std::stoi(log.substr(log.find("(pid ", at) + 5));
+  }
+  ASSERT_GT(dem, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ::kill(dem, SIGSTOP);
+  EXPECT_EQ(proc.wait(), 1);
+  auto r = report(dir + "/out");
+  EXPECT_THAT(r["status"].get<std::string>(), HasSubstr("solver dem (pid " + std::to_string(dem) +
+                                                        ") did not send its Report"));
+  expect_no_solver_left(r);
+}
+
 // SIGTERM: orderly stop, report written, exit 128 + 15.
 TEST(Lifecycle, SigtermStopsTheRunInOrder) {
   std::string dir = fresh_dir("term");

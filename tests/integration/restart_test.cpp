@@ -117,6 +117,29 @@ TEST_F(Finished, ChangedSceneIsRefused) {
   EXPECT_THAT(read_file(dir_ + "/resume.log"), HasSubstr("no complete, valid checkpoint"));
 }
 
+// A checkpoint write that fails (the disk fills up, simulated by a file-size limit in the dem
+// solver from window 60 on) stops the run with the reason; the previous checkpoint stays
+// intact, and resuming from it (disk freed) reproduces the uninterrupted run.
+TEST_F(Finished, FailedCheckpointWriteKeepsThePreviousOne) {
+  std::string out = dir_ + "/full";
+  ::setenv("DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW", "60", 1);
+  int code = run({bin("orchestrator"), "run", scene_, "--out", out, "--quiet",
+                  "--checkpoint-every", "50"},
+                 dir_ + "/full.log");
+  ::unsetenv("DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW");
+  EXPECT_EQ(code, 1);
+  auto r = report(out);
+  EXPECT_THAT(r["status"].get<std::string>(),
+              HasSubstr("solver dem reported an error at window 100: "));
+  EXPECT_THAT(r["status"].get<std::string>(), HasSubstr("w000000000100.tmp/dem/coupled_mass.h5.tmp: cannot"));
+  EXPECT_TRUE(fs::exists(out + "/checkpoints/w000000000050/manifest.json"));
+  EXPECT_FALSE(fs::exists(out + "/checkpoints/w000000000100"));
+  ASSERT_EQ(run({bin("orchestrator"), "resume", out, "--quiet"}, dir_ + "/full-resume.log"), 0)
+      << read_file(dir_ + "/full-resume.log");
+  EXPECT_EQ(report(out)["resumed_from_window"].get<int>(), 50);
+  EXPECT_EQ(read_file(out + "/series.h5"), straight_);
+}
+
 TEST(Restart, RunWithoutCheckpointsCannotResume) {
   std::string out = fresh_dir("nockpt");
   ASSERT_EQ(orchestrate(scene_path("lifecycle_grains_only.yaml"), out), 0);

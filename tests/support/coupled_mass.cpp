@@ -10,9 +10,11 @@
 //     which the dem side applies held constant over the window.
 // Options (solvers.<role>.options): mass, position, velocity, stiffness, rest_length, dt, and
 // fault injection for tests: fail_at_window (send Error), crash_at_window (abort),
-// hang_at_window (stop answering), exit_at_window (exit 0 mid-run), kill_at_window (SIGKILL).
+// hang_at_window (stop answering), exit_at_window (exit 0 mid-run), kill_at_window (SIGKILL);
+// and from the environment DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW=N (a disk that fills up).
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -104,6 +106,14 @@ class CoupledMass : public participant::Solver {
  private:
   void inject_faults(std::uint64_t w) {
     const double window = static_cast<double>(w);
+    // A full disk, simulated with a file-size limit from a given window on. Taken from the
+    // environment (not the scene) so that the run can be resumed without the fault.
+    if (const char* at = std::getenv("DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW");
+        at && window == std::atof(at)) {
+      ::signal(SIGXFSZ, SIG_IGN);  // writes then fail with EFBIG instead of killing us
+      rlimit limit{64, 64};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
     if (window == fail_at_) throw SolverError("injected failure (fail_at_window)", "window");
     if (window == crash_at_) std::abort();
     if (window == kill_at_) ::raise(SIGKILL);
