@@ -13,14 +13,15 @@ add_library(dfb_protocol STATIC transport/socket.cpp protocol/envelope.cpp proto
 target_link_libraries(dfb_protocol PUBLIC dfb_common_base dfb_proto PRIVATE PkgConfig::ZMQ
                                           dfb_warnings)
 
-add_library(dfb_io STATIC io/series.cpp io/state_file.cpp run/progress.cpp)
+add_library(dfb_io STATIC io/series.cpp io/state_file.cpp run/progress.cpp trace/trace.cpp)
 target_link_libraries(dfb_io PUBLIC dfb_common_base PRIVATE hdf5::hdf5 OpenSSL::Crypto dfb_warnings)
 target_include_directories(dfb_io PRIVATE ${HDF5_INCLUDE_DIRS})
 
 # The participant library: a solver = physics + one adapter (participant/solver.hpp).
 add_library(dfb_participant STATIC participant/solver.cpp participant/serve.cpp
                                    participant/standalone.cpp participant/main.cpp
-                                   participant/unavailable.cpp)
+                                   participant/unavailable.cpp participant/steps.cpp
+                                   participant/replay.cpp)
 target_link_libraries(dfb_participant PUBLIC dfb_common_base
-                      PRIVATE dfb_protocol dfb_scene dfb_io CLI11::CLI11 nlohmann_json::nlohmann_json
+                      PRIVATE dfb_protocol dfb_proto dfb_scene dfb_io CLI11::CLI11 nlohmann_json::nlohmann_json
                               dfb_warnings)

@@ -141,6 +141,15 @@ class Run {
                                               report_.out_dir + " (use a shorter --out)");
     hub_ = std::make_unique<transport::Hub>("ipc://" + socket);
     peers_ = std::make_unique<Peers>(*hub_, report_.run_id);
+    for (const auto& role : roles_.list()) peers_->add(role);
+    if (options_.record) {
+      fs::create_directories(report_.out_dir + "/trace");
+      try {
+        peers_->record_to(report_.out_dir + "/trace");
+      } catch (const std::runtime_error& e) {
+        throw RunFailure(e.what());
+      }
+    }
     auto solvers = scene_.root().section("solvers");
     const std::string base = fs::absolute(scene_.file()).parent_path().string();
     for (const auto& role : roles_.list()) {
@@ -152,7 +161,7 @@ class Run {
                                    std::string("--role"), role, std::string("--run-id"),
                                    report_.run_id})
         words.push_back(a);
-      Peer& p = peers_->add(role);
+      Peer& p = peers_->at(role);
       commands_[role] = solvers.section(role).string("command");
       try {
         p.child = std::make_unique<Child>(role, words, report_.out_dir + "/" + role + ".log");
@@ -241,6 +250,9 @@ class Run {
     progress.finish(plan_.windows, plan_.end_time());
     report_.loop_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     report_.final_figures = wl.last_figures();
+    if (options_.record && plan_.windows > first)
+      report_.trace_bytes_per_window =
+          static_cast<double>(peers_->trace_bytes()) / static_cast<double>(plan_.windows - first);
   }
 
   // RUN_DIR/run.json: what `resume` needs to relaunch the run.

@@ -13,6 +13,7 @@ struct RunOptions {
   bool progress = true;
   long checkpoint_every = -1;  // windows; -1: the scene's run.checkpoint_every
   std::string resume_dir;      // set by resume_run: continue this run
+  bool record = false;         // write RUN_DIR/trace/<role>.trace
 };
 
 // Returns the process exit code: 0 completed, 1 failed (the report says why), 2 bad scene,

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", opts.out_dir, "Run directory (default runs/<run.name>-<date-time>)");
   bool quiet = false;
   run->add_flag("--quiet", quiet, "No progress line and no report on stderr");
+  run->add_flag("--record", opts.record,
+                "Record every message to and from each solver in RUN_DIR/trace/<role>.trace");
   run->add_option("--checkpoint-every", opts.checkpoint_every,
                   "Windows between checkpoints (overrides run.checkpoint_every)");
 

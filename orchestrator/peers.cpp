@@ -5,6 +5,7 @@
 #include "common/error/error.hpp"
 #include "common/log/log.hpp"
 #include "common/protocol/envelope.hpp"
+#include "common/trace/trace.hpp"
 #include "common/transport/socket.hpp"
 #include "messages.pb.h"
 
@@ -13,6 +14,17 @@ namespace v1 = protocol::v1;
 
 Peers::Peers(transport::Hub& hub, std::string run_id) : hub_(hub), run_id_(std::move(run_id)) {}
 Peers::~Peers() = default;
+
+void Peers::record_to(const std::string& dir) {
+  for (const auto& [role, p] : peers_)
+    traces_[role] = std::make_unique<trace::Writer>(dir + "/" + role + ".trace");
+}
+
+std::uint64_t Peers::trace_bytes() const {
+  std::uint64_t n = 0;
+  for (const auto& [role, t] : traces_) n += t->bytes_written();
+  return n;
+}
 
 Peer& Peers::add(const std::string& role) {
   auto p = std::make_unique<Peer>();
@@ -32,6 +44,10 @@ void Peers::send(const std::string& role, v1::Envelope& env, std::string awaitin
   p.session->stamp(env);
   p.awaiting = std::move(awaiting);
   p.sent_at = Clock::now();
+  if (auto t = traces_.find(role); t != traces_.end()) {
+    const std::string bytes = env.SerializeAsString();
+    t->second->write(trace::Direction::to_solver, current_window, bytes.data(), bytes.size());
+  }
   try {
     hub_.send(role, env);
   } catch (const ProtocolError& e) {
@@ -76,6 +92,8 @@ void Peers::pump(std::chrono::milliseconds slice) {
     throw RunFailure(fmt::format("solver {} sent a malformed message at window {}: {}", p.role,
                                  current_window, e.what()));
   }
+  if (auto t = traces_.find(p.role); t != traces_.end())
+    t->second->write(trace::Direction::from_solver, current_window, in.data(), in.size());
   inbox_[p.role].push_back({std::move(env), Clock::now()});
 }
 

@@ -20,6 +20,9 @@ class Envelope;
 namespace dfb::transport {
 class Hub;
 }
+namespace dfb::trace {
+class Writer;
+}
 
 namespace dfb::orchestrator {
 
@@ -74,6 +77,9 @@ class Peers {
   // Sends Shutdown to every live solver, waits briefly for Goodbye, and stops every process.
   void shutdown_all(const std::string& reason);
   std::uint64_t current_window = 0;
+  // Records every message to and from each solver in DIR/<role>.trace from now on.
+  void record_to(const std::string& dir);
+  std::uint64_t trace_bytes() const;
 
  private:
   void pump(std::chrono::milliseconds slice);  // receive one message if any, into the inbox
@@ -82,6 +88,7 @@ class Peers {
   std::string run_id_;
   std::map<std::string, std::unique_ptr<Peer>> peers_;
   std::map<std::string, std::deque<Arrival>> inbox_;
+  std::map<std::string, std::unique_ptr<trace::Writer>> traces_;
 };
 
 }  // namespace dfb::orchestrator

@@ -12,6 +12,9 @@ std::string report_text(const ReportData& d) {
   std::string out = fmt::format("Run report: {} (run id {})\n", d.run_name, d.run_id);
   out += fmt::format("scene:   {}\noutputs: {}\nstatus:  {}\n", d.scene_file, d.out_dir,
                      d.completed ? "completed" : "FAILED: " + d.status);
+  if (d.trace_bytes_per_window > 0)
+    out += fmt::format("trace:   {}/trace, {:.0f} bytes per window\n", d.out_dir,
+                       d.trace_bytes_per_window);
   if (d.resumed_from >= 0) out += fmt::format("resumed: from the checkpoint of window {}\n", d.resumed_from);
   out += "\nSolvers\n";
   for (const auto& s : d.solvers)
@@ -54,7 +57,8 @@ std::string report_json(const ReportData& d) {
             {"completed", d.completed},   {"status", d.completed ? "completed" : d.status},
             {"windows_done", d.windows_done}, {"wall_seconds", d.wall_seconds},
             {"loop_seconds", d.loop_seconds}, {"final_figures", d.final_figures},
-            {"resumed_from_window", d.resumed_from}};
+            {"resumed_from_window", d.resumed_from},
+            {"trace_bytes_per_window", d.trace_bytes_per_window}};
   if (d.plan)
     j["plan"] = {{"window_dt", d.plan->window_dt},
                  {"windows", d.plan->windows},

@@ -15,3 +15,7 @@ target_link_libraries(rigid_barrier PRIVATE dfb_participant dfb_substitute_optio
 add_executable(prescribed_grains prescribed_grains.cpp)
 target_link_libraries(prescribed_grains PRIVATE dfb_participant dfb_substitute_options dfb_scene
                                                 dfb_io dfb_warnings)
+
+add_executable(replay_solver replay_solver.cpp)
+target_link_libraries(replay_solver PRIVATE dfb_participant dfb_substitute_options dfb_scene
+                                            dfb_io dfb_protocol dfb_warnings)

@@ -42,11 +42,26 @@ int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory)
   auto* check = app.add_subcommand("check", "Validate a scene for this program and exit");
   check->add_option("SCENE", scene_file, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
 
+  std::string trace_file;
+  std::uint64_t from_window = 0;
+  double tolerance = 0;
+  auto* replay_cmd = app.add_subcommand(
+      "replay", "Feed this program the inputs of a recorded run (orchestrator run --record) with "
+                "no other process, and compare its outputs with the recording");
+  replay_cmd->add_option("TRACE", trace_file, "RUN_DIR/trace/<role>.trace")
+      ->required()
+      ->check(CLI::ExistingFile);
+  replay_cmd->add_option("--from-window", from_window, "Compare from this window on")
+      ->capture_default_str();
+  replay_cmd->add_option("--tolerance", tolerance, "Relative tolerance; 0 = bit for bit")
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     auto solver = factory();
     if (*connect) return serve(*solver, serve_opts);
     if (*run) return run_standalone(*solver, info, scene_file, out_dir);
+    if (*replay_cmd) return replay(*solver, trace_file, from_window, tolerance);
     auto scene = scene::Scene::from_file(scene_file);
     data::Payload initial;
     auto step = solver->configure({scene, info.default_role, "", {}}, initial);

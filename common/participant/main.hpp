@@ -2,9 +2,11 @@
 //   <program> connect --endpoint E --role R --run-id ID   (launched by the orchestrator)
 //   <program> run SCENE [--out DIR]                        (standalone, scenes needing only it)
 //   <program> check SCENE                                  (validate the scene for this program)
+//   <program> replay TRACE [--from-window N] [--tolerance X]  (re-run recorded inputs alone)
 // so a solver's main() is one call: return participant::main(argc, argv, info, factory).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -36,5 +38,12 @@ int serve(Solver& solver, const ServeOptions& options);
 // orchestrator would for this role alone, advance to the end, write series.h5 and report.json.
 int run_standalone(Solver& solver, const ProgramInfo& info, const std::string& scene_file,
                    const std::string& out_dir);
+
+// The replay driver (replay.cpp): feeds the solver the inputs of a trace written by
+// `orchestrator run --record` and compares each reply with the recorded one from window
+// `from_window` on (relative tolerance `tolerance`, 0 = bit for bit). Prints the first
+// difference (window, interval, field, values) and returns 1, or returns 0.
+int replay(Solver& solver, const std::string& trace_path, std::uint64_t from_window,
+           double tolerance);
 
 }  // namespace dfb::participant

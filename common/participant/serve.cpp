@@ -8,6 +8,7 @@
 #include "common/log/log.hpp"
 #include "common/participant/main.hpp"
 #include "common/participant/solver.hpp"
+#include "common/participant/steps.hpp"
 #include "common/protocol/envelope.hpp"
 #include "common/protocol/payload.hpp"
 #include "common/scene/scene.hpp"
@@ -119,31 +120,9 @@ class Server {
 
   void advance(const v1::Advance& a) {
     if (!scene_) throw SolverError("Advance before Configure", "life cycle");
-    if (a.exchanges() == 0 || a.exchange() >= a.exchanges() || a.steps() == 0 ||
-        !(a.window_dt() > 0))
-      throw ProtocolError(fmt::format("malformed Advance: exchange {} of {}, {} steps, window "
-                                      "{} s",
-                                      a.exchange(), a.exchanges(), a.steps(), a.window_dt()));
-    Interval iv{a.window(), a.exchange(), a.exchanges(), a.window_dt(), a.steps(),
-                a.report_fields()};
-    protocol::from_proto(a.inputs(), inputs_);
-    outputs_ = data::Payload{};
-    auto start = std::chrono::steady_clock::now();
-    solver_.advance(iv, inputs_, outputs_);
-    Diagnostics d = solver_.report();
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    v1::Envelope& reply = outgoing_;
-    reply.Clear();
-    auto* r = reply.mutable_report();
-    r->set_window(a.window());
-    r->set_exchange(a.exchange());
-    protocol::to_proto(outputs_, *r->mutable_outputs());
-    auto* diag = r->mutable_diagnostics();
-    diag->set_stable_dt(d.stable.dt);
-    diag->set_dt_criterion(d.stable.criterion);
-    for (const auto& [k, v] : d.figures) (*diag->mutable_figures())[k] = v;
-    diag->set_compute_seconds(seconds);
-    send(reply);
+    outgoing_.Clear();
+    run_advance(solver_, a, inputs_, outputs_, outgoing_);
+    send(outgoing_);
   }
 
   void checkpoint(const v1::Checkpoint& c) {
