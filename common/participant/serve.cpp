@@ -104,12 +104,14 @@ class Server {
   }
 
   void configure(const v1::Configure& c) {
-    if (scene_) throw SolverError("Configure received twice", "life cycle");
+    if (configured_) throw SolverError("Configure received twice", "life cycle");
     scene_.emplace(scene::Scene::from_text(c.scene_yaml(), c.scene_path()));
     ConfigureContext ctx{*scene_, c.role(), c.output_dir(), {}};
     for (const auto& name : c.couplings()) ctx.couplings.push_back(name);
     data::Payload initial;
     TimeStep step = solver_.configure(ctx, initial);
+    configured_ = true;
+    failed_ = false;  // a refused Configure followed by a good one is not a failure
     v1::Envelope reply;
     auto* r = reply.mutable_configured();
     r->set_stable_dt(step.dt);
@@ -119,7 +121,7 @@ class Server {
   }
 
   void advance(const v1::Advance& a) {
-    if (!scene_) throw SolverError("Advance before Configure", "life cycle");
+    if (!configured_) throw SolverError("Advance before Configure", "life cycle");
     outgoing_.Clear();
     run_advance(solver_, a, inputs_, outputs_, outgoing_);
     send(outgoing_);
@@ -149,7 +151,7 @@ class Server {
   std::optional<scene::Scene> scene_;
   data::Payload inputs_, outputs_;
   v1::Envelope incoming_, outgoing_;
-  bool failed_ = false;
+  bool failed_ = false, configured_ = false;
 };
 
 }  // namespace
