@@ -136,10 +136,34 @@ class Run {
       throw RunFailure(fmt::format("{}: the scene has none of the sections fluid, grains, "
                                    "barrier: nothing to simulate",
                                    scene_.file()));
-    std::string socket = fs::absolute(report_.out_dir + "/orchestrator.sock").string();
-    if (socket.size() > 100) throw RunFailure("run directory path too long for an ipc socket: " +
-                                              report_.out_dir + " (use a shorter --out)");
-    hub_ = std::make_unique<transport::Hub>("ipc://" + socket);
+    auto solvers = scene_.root().section("solvers");
+    const std::string where = solvers.where("endpoint");
+    const std::string endpoint = solvers.string("endpoint");
+    std::string key_file;
+    if (endpoint == "ipc") {
+      std::string socket = fs::absolute(report_.out_dir + "/orchestrator.sock").string();
+      if (socket.size() > 100)
+        throw RunFailure("run directory path too long for an ipc socket: " + report_.out_dir +
+                         " (use a shorter --out)");
+      hub_ = std::make_unique<transport::Hub>("ipc://" + socket);
+    } else if (endpoint.starts_with("tcp://")) {
+      try {
+        const auto keys = transport::make_curve_keys();
+        fs::create_directories(report_.out_dir + "/keys");
+        ::chmod((report_.out_dir + "/keys").c_str(), 0700);
+        key_file = fs::absolute(report_.out_dir + "/keys/client.key").string();
+        transport::write_client_keys(key_file, keys);
+        hub_ = std::make_unique<transport::Hub>(endpoint, &keys);
+      } catch (const ProtocolError& e) {
+        throw RunFailure(fmt::format("{}: {}", where, e.what()));
+      }
+      log::info(fmt::format("listening on {} (CurveZMQ; client keys in {})", hub_->endpoint(),
+                            key_file));
+    } else {
+      throw RunFailure(fmt::format("{}: '{}' is not an endpoint; allowed: ipc, or "
+                                   "tcp://ADDRESS:PORT",
+                                   where, endpoint));
+    }
     peers_ = std::make_unique<Peers>(*hub_, report_.run_id);
     for (const auto& role : roles_.list()) peers_->add(role);
     if (options_.record) {
@@ -150,17 +174,20 @@ class Run {
         throw RunFailure(e.what());
       }
     }
-    auto solvers = scene_.root().section("solvers");
     const std::string base = fs::absolute(scene_.file()).parent_path().string();
     for (const auto& role : roles_.list()) {
       auto words = split_command(solvers.section(role).string("command"));
       if (words.empty()) throw RunFailure(solvers.where(role) + ".command is empty");
       words[0] = resolve_program(words[0], base);
-      const std::string endpoint = hub_->endpoint();
-      for (const std::string& a : {std::string("connect"), std::string("--endpoint"), endpoint,
+      const std::string bound = hub_->endpoint();
+      for (const std::string& a : {std::string("connect"), std::string("--endpoint"), bound,
                                    std::string("--role"), role, std::string("--run-id"),
                                    report_.run_id})
         words.push_back(a);
+      if (!key_file.empty()) {
+        words.push_back("--keys");
+        words.push_back(key_file);
+      }
       Peer& p = peers_->at(role);
       commands_[role] = solvers.section(role).string("command");
       try {

@@ -68,7 +68,11 @@ std::pair<double, std::size_t> protocol_exchange(const std::string& endpoint, st
   const std::string run_id = "bench";
   Echo echo;
   std::thread solver([&] {
-    participant::serve(echo, {hub.endpoint(), "dem", run_id, 60});
+    participant::ServeOptions options;
+    options.endpoint = hub.endpoint();
+    options.role = "dem";
+    options.run_id = run_id;
+    participant::serve(echo, options);
   });
   protocol::Session session(run_id, "dem");
   transport::Received in;

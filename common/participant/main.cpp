@@ -30,6 +30,9 @@ int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory)
       ->required()
       ->check(CLI::IsMember({"lbm", "dem", "shell"}));
   connect->add_option("--run-id", serve_opts.run_id, "The run's id")->required();
+  connect->add_option("--keys", serve_opts.keys_file,
+                      "CurveZMQ key file of the run (tcp:// endpoints)")
+      ->check(CLI::ExistingFile);
   connect->add_option("--idle-timeout", serve_opts.idle_timeout_s,
                       "Exit if the orchestrator is silent this long (s)")
       ->capture_default_str();

@@ -22,7 +22,12 @@ namespace {
 class Server {
  public:
   Server(Solver& solver, const ServeOptions& o)
-      : solver_(solver), options_(o), link_(o.endpoint, o.role), session_(o.run_id, "orchestrator") {}
+      : solver_(solver),
+        options_(o),
+        keys_(o.keys_file.empty() ? std::nullopt
+                                  : std::optional(transport::read_client_keys(o.keys_file))),
+        link_(o.endpoint, o.role, keys_ ? &*keys_ : nullptr),
+        session_(o.run_id, "orchestrator") {}
 
   int run() {
     v1::Envelope hello;
@@ -146,6 +151,7 @@ class Server {
 
   Solver& solver_;
   ServeOptions options_;
+  std::optional<transport::CurveKeys> keys_;
   transport::Link link_;
   protocol::Session session_;
   std::optional<scene::Scene> scene_;

@@ -159,6 +159,10 @@ void declare_solvers(Builder& b) {
         "Longest wait for a solver's reply before the run is stopped as hung.");
   b.num("solvers.startup_timeout", "s", "30", kPositive,
         "Longest wait for a launched solver to connect and say Hello.");
+  b.str("solvers.endpoint", "ipc",
+        "Where the orchestrator listens: ipc (a socket in the run directory, which only the user "
+        "can open), or tcp://ADDRESS:PORT (port 0: any free port) for solvers on other hosts, "
+        "authenticated with CurveZMQ keys made per run (RUN_DIR/keys/client.key).");
   for (const char* role : {"lbm", "dem", "shell"}) {
     std::string p = std::string("solvers.") + role;
     b.section(p, std::string("The program playing the ") + role + " role.");

@@ -5,7 +5,14 @@
 
 #include <zmq.hpp>
 
+#include <sys/stat.h>
+
+#include <atomic>
+#include <fstream>
+#include <thread>
+
 #include "common/error/error.hpp"
+#include "common/log/log.hpp"
 
 namespace dfb::transport {
 
@@ -20,14 +27,92 @@ Received& Received::operator=(Received&&) noexcept = default;
 const void* Received::data() const { return buffer_->message.data(); }
 std::size_t Received::size() const { return buffer_->message.size(); }
 
+// The ZAP handler (RFC 27) of a CURVE server: admits exactly one client public key.
+class Authenticator {
+ public:
+  Authenticator(zmq::context_t& ctx, const std::string& client_public) : socket_(ctx, zmq::socket_type::rep) {
+    socket_.bind("inproc://zeromq.zap.01");
+    allowed_.resize(32);
+    zmq_z85_decode(reinterpret_cast<std::uint8_t*>(allowed_.data()), client_public.c_str());
+    thread_ = std::thread([this] { serve(); });
+  }
+  ~Authenticator() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void serve() {
+    while (!stop_) {
+      zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+      if (zmq::poll(&item, 1, std::chrono::milliseconds(100)) <= 0) continue;
+      std::vector<zmq::message_t> frames;
+      do {
+        frames.emplace_back();
+        (void)socket_.recv(frames.back(), zmq::recv_flags::none);
+      } while (frames.back().more());
+      if (frames.size() < 6) continue;
+      const std::string address = frames[3].to_string(), mechanism = frames[5].to_string();
+      const bool ok = mechanism == "CURVE" && frames.size() >= 7 &&
+                      frames[6].to_string() == allowed_;
+      if (!ok)
+        log::warn(fmt::format("refused an unauthenticated peer from {} (mechanism {}{})", address,
+                              mechanism, mechanism == "CURVE" ? ", unknown client key" : ""));
+      const char* code = ok ? "200" : "400";
+      socket_.send(zmq::str_buffer("1.0"), zmq::send_flags::sndmore);
+      socket_.send(frames[1], zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(code, 3), zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string(ok ? "OK" : "unknown client key")), zmq::send_flags::sndmore);
+      socket_.send(zmq::str_buffer(""), zmq::send_flags::sndmore);
+      socket_.send(zmq::str_buffer(""), zmq::send_flags::none);
+    }
+  }
+  zmq::socket_t socket_;
+  std::string allowed_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
 struct Impl {
   zmq::context_t context{1};
+  std::unique_ptr<Authenticator> auth;  // before the socket: destroyed after it
   zmq::socket_t socket;
   std::string endpoint;
   Impl(zmq::socket_type type) : socket(context, type) {
     socket.set(zmq::sockopt::linger, 1000);  // flush pending replies on close, never hang
   }
 };
+
+CurveKeys make_curve_keys() {
+  if (!zmq_has("curve")) throw ProtocolError("this libzmq has no CURVE security; tcp is refused");
+  CurveKeys k;
+  char pub[41], sec[41];
+  zmq_curve_keypair(pub, sec);
+  k.server_public = pub;
+  k.server_secret = sec;
+  zmq_curve_keypair(pub, sec);
+  k.client_public = pub;
+  k.client_secret = sec;
+  return k;
+}
+
+void write_client_keys(const std::string& path, const CurveKeys& k) {
+  {
+    std::ofstream out(path, std::ios::trunc);
+    out << k.server_public << "\n" << k.client_public << "\n" << k.client_secret << "\n";
+    if (!out) throw ProtocolError(path + ": cannot write the key file");
+  }
+  ::chmod(path.c_str(), 0600);
+}
+
+CurveKeys read_client_keys(const std::string& path) {
+  std::ifstream in(path);
+  CurveKeys k;
+  if (!(in >> k.server_public >> k.client_public >> k.client_secret) ||
+      k.server_public.size() != 40 || k.client_public.size() != 40 || k.client_secret.size() != 40)
+    throw ProtocolError(path + ": not a key file (three Z85 keys of 40 characters, one per line)");
+  return k;
+}
 
 namespace {
 
@@ -52,8 +137,15 @@ bool poll_in(zmq::socket_t& socket, std::chrono::milliseconds timeout) {
 
 }  // namespace
 
-Hub::Hub(const std::string& endpoint) : impl_(std::make_unique<Impl>(zmq::socket_type::router)) {
+Hub::Hub(const std::string& endpoint, const CurveKeys* curve)
+    : impl_(std::make_unique<Impl>(zmq::socket_type::router)) {
   impl_->socket.set(zmq::sockopt::router_mandatory, 1);  // unknown peer: error, not silence
+  if (curve) {
+    impl_->auth = std::make_unique<Authenticator>(impl_->context, curve->client_public);
+    impl_->socket.set(zmq::sockopt::curve_server, 1);
+    impl_->socket.set(zmq::sockopt::curve_secretkey, curve->server_secret);
+    impl_->socket.set(zmq::sockopt::zap_domain, "dfb");
+  }
   try {
     impl_->socket.bind(endpoint);
   } catch (const zmq::error_t& e) {
@@ -91,9 +183,14 @@ bool Hub::receive(std::chrono::milliseconds timeout, Received& out) {
   return true;
 }
 
-Link::Link(const std::string& endpoint, const std::string& identity)
+Link::Link(const std::string& endpoint, const std::string& identity, const CurveKeys* curve)
     : impl_(std::make_unique<Impl>(zmq::socket_type::dealer)) {
   impl_->socket.set(zmq::sockopt::routing_id, identity);
+  if (curve) {
+    impl_->socket.set(zmq::sockopt::curve_serverkey, curve->server_public);
+    impl_->socket.set(zmq::sockopt::curve_publickey, curve->client_public);
+    impl_->socket.set(zmq::sockopt::curve_secretkey, curve->client_secret);
+  }
   try {
     impl_->socket.connect(endpoint);
   } catch (const zmq::error_t& e) {

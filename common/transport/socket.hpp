@@ -15,6 +15,17 @@ namespace dfb::transport {
 
 struct Impl;
 
+// CurveZMQ keys of one run, as Z85 text (40 characters each). The orchestrator makes them per
+// run; the solvers get the server's public key and the client pair from a key file (mode 0600)
+// named on their command line, never the keys themselves (the command line is public).
+struct CurveKeys {
+  std::string server_public, server_secret, client_public, client_secret;
+};
+CurveKeys make_curve_keys();  // throws ProtocolError if this libzmq lacks CURVE
+// The client's part (server public, client public, client secret), one per line.
+void write_client_keys(const std::string& path, const CurveKeys& keys);
+CurveKeys read_client_keys(const std::string& path);  // throws ProtocolError naming the file
+
 // One received message. Owns its bytes until the next receive into it or its destruction.
 class Received {
  public:
@@ -37,7 +48,9 @@ class Received {
 // port) and talks to many solvers, each known by its routing id (its role).
 class Hub {
  public:
-  explicit Hub(const std::string& endpoint);
+  // With `curve`, the socket is a CURVE server that admits only the run's client key; every
+  // other peer is refused in the handshake and logged (a ZAP handler thread).
+  explicit Hub(const std::string& endpoint, const CurveKeys* curve = nullptr);
   ~Hub();
   Hub(const Hub&) = delete;
   Hub& operator=(const Hub&) = delete;
@@ -55,7 +68,7 @@ class Hub {
 // A solver's socket: connects to the orchestrator's endpoint with routing id `identity`.
 class Link {
  public:
-  Link(const std::string& endpoint, const std::string& identity);
+  Link(const std::string& endpoint, const std::string& identity, const CurveKeys* curve = nullptr);
   ~Link();
   Link(const Link&) = delete;
   Link& operator=(const Link&) = delete;
