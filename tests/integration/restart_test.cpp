@@ -140,6 +140,21 @@ TEST_F(Finished, FailedCheckpointWriteKeepsThePreviousOne) {
   EXPECT_EQ(read_file(out + "/series.h5"), straight_);
 }
 
+// A solver killed mid-run: the run stops naming it, and the resumed run equals the straight one.
+TEST_F(Finished, SolverKilledMidRunThenResumed) {
+  std::string out = dir_ + "/killed";
+  ::setenv("DFB_TEST_KILL_AT_WINDOW", "120", 1);
+  int code = run({bin("orchestrator"), "run", scene_, "--out", out, "--quiet",
+                  "--checkpoint-every", "50"},
+                 dir_ + "/killed.log");
+  ::unsetenv("DFB_TEST_KILL_AT_WINDOW");
+  EXPECT_EQ(code, 1);
+  EXPECT_THAT(report(out)["status"].get<std::string>(), HasSubstr("killed by signal 9 (SIGKILL)"));
+  ASSERT_EQ(run({bin("orchestrator"), "resume", out, "--quiet"}, dir_ + "/killed-resume.log"), 0);
+  EXPECT_EQ(report(out)["resumed_from_window"].get<int>(), 100);
+  EXPECT_EQ(read_file(out + "/series.h5"), straight_);
+}
+
 TEST(Restart, RunWithoutCheckpointsCannotResume) {
   std::string out = fresh_dir("nockpt");
   ASSERT_EQ(orchestrate(scene_path("lifecycle_grains_only.yaml"), out), 0);

@@ -11,7 +11,8 @@
 // Options (solvers.<role>.options): mass, position, velocity, stiffness, rest_length, dt, and
 // fault injection for tests: fail_at_window (send Error), crash_at_window (abort),
 // hang_at_window (stop answering), exit_at_window (exit 0 mid-run), kill_at_window (SIGKILL);
-// and from the environment DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW=N (a disk that fills up).
+// and from the environment (so that a resumed run goes on without the fault)
+// DFB_TEST_KILL_AT_WINDOW=N and DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW=N (a disk that fills up).
 #include <fmt/format.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -108,6 +109,8 @@ class CoupledMass : public participant::Solver {
     const double window = static_cast<double>(w);
     // A full disk, simulated with a file-size limit from a given window on. Taken from the
     // environment (not the scene) so that the run can be resumed without the fault.
+    if (const char* at = std::getenv("DFB_TEST_KILL_AT_WINDOW"); at && window == std::atof(at))
+      ::raise(SIGKILL);
     if (const char* at = std::getenv("DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW");
         at && window == std::atof(at)) {
       ::signal(SIGXFSZ, SIG_IGN);  // writes then fail with EFBIG instead of killing us
