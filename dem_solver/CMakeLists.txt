@@ -1,0 +1,17 @@
+# DEM physics library: pure kernels (contact laws, walls, neighbour search, integrators, world).
+# No protocol, I/O or clock here; the driver lives beside it.
+add_library(dfb_dem_physics STATIC
+  physics/params.cpp
+  physics/restitution.cpp
+  physics/contact.cpp
+  physics/walls.cpp
+  physics/neighbor.cpp
+  physics/integrator.cpp
+  physics/world.cpp
+  physics/world_forces.cpp
+  physics/checkpoint.cpp
+  physics/generate.cpp
+  physics/timestep.cpp
+  physics/diagnostics.cpp)
+target_include_directories(dfb_dem_physics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dfb_dem_physics PUBLIC OpenMP::OpenMP_CXX PRIVATE dfb_warnings)

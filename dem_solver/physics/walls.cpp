@@ -1,0 +1,161 @@
+#include "dem_solver/physics/walls.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace dfb::dem {
+namespace {
+
+Vec3 unit(const Vec3& v) {
+  return v * (1.0 / norm(v));
+}
+
+void plane_contact(const Plane& w, const Vec3& c, double r, WallContacts& out) {
+  const Vec3 n = unit(w.normal);
+  const double s = dot(c - w.point, n);
+  if (s < r) out.push(n, r - s);
+}
+
+void box_contacts(const Box& b, const Vec3& c, double r, WallContacts& out) {
+  if (b.inside) {
+    const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int k = 0; k < 3; ++k) {
+      const double lo = c[k] - b.lo[k], hi = b.hi[k] - c[k];
+      if (lo < r) out.push(axes[k], r - lo);
+      if (hi < r) out.push(-axes[k], r - hi);
+    }
+    return;
+  }
+  const Vec3 q{std::clamp(c.x, b.lo.x, b.hi.x), std::clamp(c.y, b.lo.y, b.hi.y),
+               std::clamp(c.z, b.lo.z, b.hi.z)};
+  const Vec3 d = c - q;
+  const double dist = norm(d);
+  if (dist > 0.0) {
+    if (dist < r) out.push(d * (1.0 / dist), r - dist);
+    return;
+  }
+  // Centre inside the block: push out through the nearest face.
+  double best = 1e300;
+  Vec3 n;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 e{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+    const double lo = c[k] - b.lo[k], hi = b.hi[k] - c[k];
+    if (lo < best) {
+      best = lo;
+      n = -e;
+    }
+    if (hi < best) {
+      best = hi;
+      n = e;
+    }
+  }
+  out.push(n, r + best);
+}
+
+void cylinder_contact(const Cylinder& w, const Vec3& c, double r, WallContacts& out) {
+  const Vec3 a = unit(w.axis);
+  const Vec3 rel = c - w.point;
+  const Vec3 radial = rel - a * dot(rel, a);
+  const double rho = norm(radial);
+  if (rho <= 0.0) return;  // on the axis: direction undefined (only possible far from the wall)
+  const Vec3 e = radial * (1.0 / rho);
+  const double dist = w.inside ? w.radius - rho : rho - w.radius;
+  if (dist >= r) return;
+  if (w.cut) {
+    const Vec3 p = w.point + a * dot(rel, a) + e * w.radius;
+    if (dot(p - w.point, w.cut_normal) > 0.0) return;
+  }
+  out.push(w.inside ? -e : e, r - dist);
+}
+
+void mesh_contacts(const TriMesh& m, const Vec3& c, double r, WallContacts& out) {
+  WallContacts found;
+  for (const auto& t : m.triangles) {
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &d = m.vertices[t[2]];
+    if (c.x + r < std::min({a.x, b.x, d.x}) || c.x - r > std::max({a.x, b.x, d.x}) ||
+        c.y + r < std::min({a.y, b.y, d.y}) || c.y - r > std::max({a.y, b.y, d.y}) ||
+        c.z + r < std::min({a.z, b.z, d.z}) || c.z - r > std::max({a.z, b.z, d.z}))
+      continue;
+    const Vec3 q = closest_point_on_triangle(c, a, b, d);
+    const Vec3 dv = c - q;
+    const double dist = norm(dv);
+    if (dist >= r) continue;
+    const Vec3 n = dist > 0.0 ? dv * (1.0 / dist) : unit(cross(b - a, d - a));
+    // Merge contacts with the same normal (shared edge/vertex of coplanar triangles): keep the
+    // deepest, so a flat mesh pushes like a single plane.
+    int same = -1;
+    for (int k = 0; k < found.size; ++k) {
+      if (dot(found.c[k].normal, n) > 1.0 - 1e-9) same = k;
+    }
+    if (same < 0) {
+      found.push(n, r - dist);
+    } else if (r - dist > found.c[same].overlap) {
+      found.c[same] = {n, r - dist};
+    }
+  }
+  for (int k = 0; k < found.size; ++k) out.push(found.c[k].normal, found.c[k].overlap);
+}
+
+[[noreturn]] void bad(const std::string& msg) {
+  throw std::invalid_argument(msg);
+}
+
+}  // namespace
+
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + ab * (d1 / (d1 - d3));
+  const Vec3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+void wall_contacts(const Wall& wall, const Vec3& centre, double radius, WallContacts& out) {
+  std::visit(
+      [&](const auto& w) {
+        using T = std::decay_t<decltype(w)>;
+        if constexpr (std::is_same_v<T, Plane>) plane_contact(w, centre, radius, out);
+        if constexpr (std::is_same_v<T, Box>) box_contacts(w, centre, radius, out);
+        if constexpr (std::is_same_v<T, Cylinder>) cylinder_contact(w, centre, radius, out);
+        if constexpr (std::is_same_v<T, TriMesh>) mesh_contacts(w, centre, radius, out);
+      },
+      wall);
+}
+
+void validate(const Wall& wall) {
+  if (const auto* p = std::get_if<Plane>(&wall)) {
+    if (!(norm2(p->normal) > 0.0)) bad("Plane.normal is zero or NaN; give a non-zero normal");
+  } else if (const auto* b = std::get_if<Box>(&wall)) {
+    if (!(b->lo.x < b->hi.x && b->lo.y < b->hi.y && b->lo.z < b->hi.z))
+      bad("Box.lo must be below Box.hi in x, y and z");
+  } else if (const auto* c = std::get_if<Cylinder>(&wall)) {
+    if (!(norm2(c->axis) > 0.0)) bad("Cylinder.axis is zero or NaN; give a direction");
+    if (!(c->radius > 0.0))
+      bad("Cylinder.radius = " + std::to_string(c->radius) + " is outside (0, inf) m");
+    if (c->cut && !(norm2(c->cut_normal) > 0.0)) bad("Cylinder.cut_normal is zero or NaN");
+  } else if (const auto* m = std::get_if<TriMesh>(&wall)) {
+    for (const auto& t : m->triangles)
+      for (auto v : t)
+        if (v >= m->vertices.size())
+          bad("TriMesh triangle vertex index " + std::to_string(v) + " is outside [0, " +
+              std::to_string(m->vertices.size()) + ")");
+  }
+}
+
+}  // namespace dfb::dem

@@ -1,0 +1,73 @@
+#pragma once
+// Rigid, static walls: geometry only. Each returns the contacts of a sphere (centre c, radius r)
+// as (unit normal from the wall towards the centre, overlap xi = r - distance > 0).
+#include <array>
+#include <cstdint>
+#include <variant>
+#include <vector>
+
+#include "dem_solver/physics/vec3.hpp"
+
+namespace dfb::dem {
+
+/// Half-space boundary: grains live on the side `normal` points to (normal need not be unit).
+struct Plane {
+  Vec3 point;
+  Vec3 normal{0, 0, 1};
+};
+
+/// Axis-aligned box. inside = true: grains kept inside (up to 3 face contacts in a corner);
+/// false: a solid block, grains outside.
+struct Box {
+  Vec3 lo, hi;
+  bool inside = true;
+};
+
+/// Infinite cylinder (axis through `point` along `axis`). inside = true: grains inside the
+/// pipe. With `cut`, the wall exists only where dot(p - point, cut_normal) <= 0 for the contact
+/// point p: e.g. axis (1,0,0), cut_normal (0,0,1) gives the lower half pipe (a channel).
+struct Cylinder {
+  Vec3 point;
+  Vec3 axis{1, 0, 0};
+  double radius = 1.0;
+  bool inside = true;
+  bool cut = false;
+  Vec3 cut_normal{0, 0, 1};
+};
+
+/// Triangle mesh, two-sided. Contacts with coincident normals (a grain on a shared edge or
+/// vertex) are merged so a flat mesh acts like one plane. Brute force over triangles with a
+/// bounding-box reject: meant for meshes of up to a few thousand triangles.
+struct TriMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+
+using Wall = std::variant<Plane, Box, Cylinder, TriMesh>;
+
+struct WallContact {
+  Vec3 normal;
+  double overlap = 0.0;
+};
+
+/// Fixed-capacity list (no allocation in the force loop).
+struct WallContacts {
+  static constexpr int kCapacity = 8;
+  std::array<WallContact, kCapacity> c;
+  int size = 0;
+  void push(const Vec3& n, double xi) {
+    if (size < kCapacity) c[size++] = {n, xi};
+  }
+};
+
+/// Appends the contacts of sphere (centre, radius) with `wall` to `out`.
+void wall_contacts(const Wall& wall, const Vec3& centre, double radius, WallContacts& out);
+
+/// Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection, 5.1.5).
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+/// Throws std::invalid_argument for degenerate walls (zero normal/axis, radius <= 0, lo > hi,
+/// triangle index out of range).
+void validate(const Wall& wall);
+
+}  // namespace dfb::dem

@@ -1,0 +1,144 @@
+#pragma once
+// The DEM system: grains, walls, contact laws, barrier nodes, and the time step.
+// Driver protocol for one coupling window (see docs/dem.md, "API for the driver"):
+//   set_external_loads(ids, F, T)          hydrodynamic loads, held for the window
+//   repeat per DEM/shell exchange:
+//     begin_exchange(nodes)                 shell nodes at the exchange time (move linearly)
+//     advance(interval, dt)                 sub-steps
+//     node_forces()                         impulse / interval on each node (equal & opposite)
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "dem_solver/physics/contact.hpp"
+#include "dem_solver/physics/integrator.hpp"
+#include "dem_solver/physics/neighbor.hpp"
+#include "dem_solver/physics/state.hpp"
+#include "dem_solver/physics/walls.hpp"
+
+namespace dfb::dem {
+
+enum class Interaction { kGrainGrain = 0, kGrainWall = 1, kGrainNode = 2 };
+
+struct WorldConfig {
+  Vec3 gravity{0.0, 0.0, -9.81};
+  Integrator integrator = Integrator::kGear5;
+  double skin_factor = 0.1;             ///< Verlet skin = skin_factor * largest radius.
+  bool brute_force_neighbours = false;  ///< use the O(N^2) reference search (tests)
+};
+
+/// Shell contact nodes received at one exchange (structure of arrays, keyed by node id).
+struct NodeSet {
+  std::vector<std::uint64_t> id;
+  std::vector<Vec3> x, v, normal;  ///< normal is carried for the driver; the law uses d.
+};
+
+/// Key of a grain-node friction spring.
+struct NodeContactKey {
+  std::uint64_t grain = 0, node = 0;
+  friend bool operator==(const NodeContactKey&, const NodeContactKey&) = default;
+};
+struct NodeContactKeyHash {
+  std::size_t operator()(const NodeContactKey& k) const {
+    return std::hash<std::uint64_t>{}(k.grain * 0x9E3779B97F4A7C15ULL ^ k.node);
+  }
+};
+using NodeSprings = std::unordered_map<NodeContactKey, Vec3, NodeContactKeyHash>;
+
+class World {
+ public:
+  explicit World(const WorldConfig& cfg = {});
+
+  /// Validates (std::invalid_argument naming the interaction, parameter, value and range).
+  void set_contact_params(Interaction which, const ContactParams& p);
+  const ContactLaw& law(Interaction which) const { return laws_[static_cast<int>(which)]; }
+  const WorldConfig& config() const { return cfg_; }
+
+  void add_wall(const Wall& w);
+  const std::vector<Wall>& walls() const { return walls_; }
+
+  /// Adds grains; throws on radius/density <= 0 or a duplicate id.
+  void add_grains(std::span<const GrainInit> grains);
+  const GrainState& grains() const { return s_; }
+  std::optional<std::size_t> index_of(std::uint64_t id) const;
+  /// Removes the given grains (e.g. lost through an open boundary); their springs are dropped.
+  void remove_grains(std::span<const std::uint64_t> ids);
+
+  /// Hydrodynamic force/torque per grain id, held until the next call. Unknown id: throws.
+  void set_external_loads(std::span<const std::uint64_t> ids, std::span<const Vec3> force,
+                          std::span<const Vec3> torque);
+
+  /// Starts a DEM/shell exchange interval at the current time with these nodes; positions
+  /// evolve as x + v (t - t_exchange). Resets the node impulses.
+  void begin_exchange(const NodeSet& nodes);
+  const NodeSet& nodes() const { return nodes_; }
+  /// Force on each node (order of nodes().id) averaged over the time stepped since
+  /// begin_exchange: impulse / elapsed, so the momentum exchanged is exact.
+  std::vector<Vec3> node_forces() const;
+
+  void step(double dt);
+  /// n = ceil(duration / dt_max) equal sub-steps of duration / n.
+  void advance(double duration, double dt_max);
+
+  double time() const { return time_; }
+  std::uint64_t step_count() const { return steps_; }
+  const PairList& pairs() const { return pairs_; }
+  std::size_t grain_contact_count() const { return n_grain_contacts_; }
+  std::size_t wall_contact_count() const { return n_wall_contacts_; }
+  std::size_t node_contact_count() const { return springs_.size(); }
+  const NodeSprings& node_springs() const { return springs_; }
+
+  /// Everything for a bit-identical restart (used by checkpoint.cpp).
+  struct Internal {
+    double time = 0.0;
+    std::uint64_t steps = 0;
+    bool primed = false;
+    double exchange_time = 0.0;
+  };
+  Internal internal() const { return {time_, steps_, primed_, exchange_time_}; }
+  void restore(const GrainState& s, const NodeSprings& springs, const NodeSet& nodes,
+               const std::vector<Vec3>& node_impulse, const Internal& in);
+  const std::vector<Vec3>& node_impulse() const { return node_impulse_; }
+
+ private:
+  void rebuild_neighbours();
+  bool needs_rebuild() const;
+  void compute_forces(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque);
+  void grain_grain_forces(double dt);
+  void gather_pair_forces(std::vector<Vec3>& force, std::vector<Vec3>& torque) const;
+  void wall_forces(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque);
+  void node_forces_step(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque);
+  void accelerations(const std::vector<Vec3>& f, const std::vector<Vec3>& t);
+  void rebuild_index();
+
+  WorldConfig cfg_;
+  ContactLaw laws_[3];
+  std::vector<Wall> walls_;
+  GrainState s_;
+  std::unordered_map<std::uint64_t, std::size_t> index_;
+
+  // neighbour list (rebuilt from the state; not part of a checkpoint)
+  PairList pairs_;
+  std::vector<Vec3> x_at_build_;
+  double skin_ = 0.0;
+  bool list_valid_ = false;
+  std::vector<std::uint32_t> inc_start_, inc_;  // per grain: 2*pair + side, partner order
+  std::vector<Vec3> pf_, pti_, ptj_;
+  std::vector<unsigned char> touching_;
+
+  // nodes and their springs
+  NodeSet nodes_;
+  std::vector<Vec3> node_impulse_;
+  double exchange_time_ = 0.0;
+  NodeSprings springs_;
+
+  std::vector<Vec3> force_, torque_, acc_, ang_acc_;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  bool primed_ = false;
+  std::size_t n_grain_contacts_ = 0, n_wall_contacts_ = 0;
+};
+
+}  // namespace dfb::dem
