@@ -1,3 +1,4 @@
+#include "dem_solver/physics/parallel.hpp"
 #include "dem_solver/physics/integrator.hpp"
 
 namespace dfb::dem {
@@ -53,14 +54,14 @@ inline void gear_correct(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4, Vec3&
 void predict(Integrator kind, GrainState& s, double dt) {
   const long n = static_cast<long>(s.size());
   if (kind == Integrator::kGear5) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (long k = 0; k < n; ++k) {
       gear_predict(s.x[k], s.v[k], s.a[k], s.x3[k], s.x4[k], s.x5[k], dt);
       gear_predict(s.phi[k], s.w[k], s.dw[k], s.phi3[k], s.phi4[k], s.phi5[k], dt);
     }
     return;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (long k = 0; k < n; ++k) {
     s.x[k] += s.v[k] * dt + s.a[k] * (0.5 * dt * dt);
     s.v[k] += s.a[k] * (0.5 * dt);
@@ -73,14 +74,14 @@ void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
              const std::vector<Vec3>& ang_acc, double dt) {
   const long n = static_cast<long>(s.size());
   if (kind == Integrator::kGear5) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (long k = 0; k < n; ++k) {
       gear_correct(s.x[k], s.v[k], s.a[k], s.x3[k], s.x4[k], s.x5[k], acc[k], dt);
       gear_correct(s.phi[k], s.w[k], s.dw[k], s.phi3[k], s.phi4[k], s.phi5[k], ang_acc[k], dt);
     }
     return;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (long k = 0; k < n; ++k) {
     s.a[k] = acc[k];
     s.v[k] += acc[k] * (0.5 * dt);

@@ -1,4 +1,5 @@
 #include "dem_solver/physics/neighbor.hpp"
+#include "dem_solver/physics/parallel.hpp"
 
 #include <omp.h>
 
@@ -66,7 +67,7 @@ void linked_cell_pairs(std::span<const Vec3> x, std::span<const double> r, doubl
       items[fill[static_cast<std::size_t>(cell[a])]++] = static_cast<std::uint32_t>(a);
   }
 
-  const int nthreads = omp_get_max_threads();
+  const int nthreads = n < 2 * static_cast<std::size_t>(kParallelMin) ? 1 : omp_get_max_threads();
   std::vector<PairList> part(static_cast<std::size_t>(nthreads));
 #pragma omp parallel num_threads(nthreads)
   {

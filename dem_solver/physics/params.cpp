@@ -1,5 +1,6 @@
 #include "dem_solver/physics/params.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -9,9 +10,12 @@ namespace dfb::dem {
 
 std::string range_message(std::string_view which, std::string_view name, double value,
                           std::string_view range) {
+  // Shortest representation that round-trips, so 0.7 prints as 0.7.
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value);
   std::ostringstream os;
-  os.precision(17);
-  os << which << "." << name << " = " << value << " is outside the allowed range " << range;
+  os << which << "." << name << " = " << std::string_view(buf, res.ptr) << " is outside the allowed range "
+     << range;
   return os.str();
 }
 

@@ -1,3 +1,4 @@
+#include "dem_solver/physics/parallel.hpp"
 #include "dem_solver/physics/world.hpp"
 
 #include <algorithm>
@@ -130,7 +131,7 @@ void World::accelerations(const std::vector<Vec3>& f, const std::vector<Vec3>& t
   const long n = static_cast<long>(s_.size());
   acc_.resize(s_.size());
   ang_acc_.resize(s_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (long k = 0; k < n; ++k) {
     acc_[k] = f[k] * (1.0 / s_.mass[k]) + cfg_.gravity;
     ang_acc_[k] = t[k] * (1.0 / s_.inertia[k]);

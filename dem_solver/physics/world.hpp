@@ -57,6 +57,8 @@ class World {
   const WorldConfig& config() const { return cfg_; }
 
   void add_wall(const Wall& w);
+  /// Removes all walls (e.g. lifting the gate of a column collapse).
+  void clear_walls() { walls_.clear(); }
   const std::vector<Wall>& walls() const { return walls_; }
 
   /// Adds grains; throws on radius/density <= 0 or a duplicate id.

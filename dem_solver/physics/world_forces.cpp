@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem_solver/physics/parallel.hpp"
 #include "dem_solver/physics/world.hpp"
 
 namespace dfb::dem {
@@ -12,7 +13,7 @@ bool World::needs_rebuild() const {
   if (!list_valid_ || x_at_build_.size() != s_.size()) return true;
   const long n = static_cast<long>(s_.size());
   double worst = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : worst)
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
   for (long k = 0; k < n; ++k) worst = std::max(worst, norm2(s_.x[k] - x_at_build_[k]));
   // Two grains approaching each other by skin/2 each close the skin.
   return 4.0 * worst >= skin_ * skin_;
@@ -54,7 +55,7 @@ void World::grain_grain_forces(double dt) {
   const ContactLaw& law = laws_[0];
   const long np = static_cast<long>(pairs_.size());
   std::size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
+#pragma omp parallel for schedule(static) reduction(+ : count) if (np >= kParallelMin)
   for (long p = 0; p < np; ++p) {
     const std::uint32_t i = pairs_.i[p], j = pairs_.j[p];
     const Vec3 d = s_.x[i] - s_.x[j];
@@ -79,7 +80,7 @@ void World::grain_grain_forces(double dt) {
 
 void World::gather_pair_forces(std::vector<Vec3>& force, std::vector<Vec3>& torque) const {
   const long n = static_cast<long>(s_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (long k = 0; k < n; ++k) {
     Vec3 f = s_.ext_force[k], t = s_.ext_torque[k];
     for (std::uint32_t e = inc_start_[k]; e < inc_start_[k + 1]; ++e) {
@@ -106,7 +107,7 @@ void World::wall_forces(double dt, std::vector<Vec3>& force, std::vector<Vec3>& 
   const ContactLaw& law = laws_[1];
   const long n = static_cast<long>(s_.size());
   std::size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
+#pragma omp parallel for schedule(static) reduction(+ : count) if (n >= kParallelMin)
   for (long k = 0; k < n; ++k) {
     const double r = s_.radius[k];
     for (const Wall& w : walls_) {

@@ -1,0 +1,10 @@
+# DEM physics tests. Unit: small, checkable by hand. Verification: analytic or published
+# references, tolerances justified in the sources.
+dfb_add_gtest(dem_unit_tests
+  SOURCES test_params.cpp test_walls.cpp test_neighbor.cpp test_generate.cpp test_timestep.cpp
+  LIBS dfb_dem_physics LABELS unit TIMEOUT 120)
+dfb_add_gtest(dem_verification_tests
+  SOURCES test_hertz.cpp test_restitution.cpp test_oblique.cpp test_energy.cpp
+          test_integrators.cpp test_nodes.cpp test_checkpoint.cpp test_threads.cpp
+          test_collapse.cpp
+  LIBS dfb_dem_physics LABELS verification TIMEOUT 300)
