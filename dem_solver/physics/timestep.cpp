@@ -22,7 +22,8 @@ double hertz_contact_time(double kappa, double m_eff, double v) {
   return 2.0 * integral * hertz_max_overlap(kappa, m_eff, v) / v;
 }
 
-TimeStepLimit recommend_time_step(const World& world, double impact_speed, double safety) {
+TimeStepLimit recommend_time_step(const World& world, double impact_speed, double safety,
+                                  bool with_nodes) {
   const GrainState& s = world.grains();
   if (s.size() == 0) throw std::invalid_argument("recommend_time_step: the world has no grains");
   if (!(impact_speed > 0.0))
@@ -66,6 +67,7 @@ TimeStepLimit recommend_time_step(const World& world, double impact_speed, doubl
   const Interaction others[2] = {Interaction::kGrainWall, Interaction::kGrainNode};
   const char* names[2] = {"grain_wall", "grain_node"};
   for (int k = 0; k < 2; ++k) {
+    if ((k == 0 && world.walls().empty()) || (k == 1 && !with_nodes)) continue;
     const ContactLaw& law = world.law(others[k]);
     const double tc = hertz_contact_time(law.kappa(s.radius[a]), s.mass[a], v);
     os.str("");

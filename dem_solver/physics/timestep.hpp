@@ -23,7 +23,9 @@ struct TimeStepLimit {
 /// grains, grain-wall and grain-node for the lightest grain, at `impact_speed`); the viscous
 /// tangential relaxation m_t/gamma (m_t = 2/7 m_eff, factor 10 looser, i.e. dt <= 10 safety
 /// m_t/gamma) and the node spring period 2 pi sqrt(m/k). Throws if the world has no grains or
-/// impact_speed/safety are not positive.
-TimeStepLimit recommend_time_step(const World& world, double impact_speed, double safety = 0.02);
+/// impact_speed/safety are not positive. Grain-node criteria are skipped if with_nodes is false
+/// (dry scenes without a barrier), grain-wall ones if the world has no walls.
+TimeStepLimit recommend_time_step(const World& world, double impact_speed, double safety = 0.02,
+                                  bool with_nodes = true);
 
 }  // namespace dfb::dem

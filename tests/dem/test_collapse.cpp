@@ -37,17 +37,17 @@ TEST(DemCollapse, ColumnCollapseRunoutIsReported) {
   w.add_wall(Box{{0, 0, 0}, {length, width, 1.0}, true});
   w.add_wall(Plane{{l0, 0, 0}, {-1, 0, 0}});  // the gate
   GenerationSpec g;
-  g.region = {{0, 0, 0}, {l0, width, 0.3}};
-  g.count = 500;
+  g.region = {{0, 0, 0}, {l0, width, 0.4}};  // ~22 % solid: room for random placement
+  g.count = 300;
   g.r_min = r_min;
   g.r_max = r_max;
   g.density = rho;
   std::mt19937_64 rng(2024);
   w.add_grains(generate_grains(g, rng));
-  const TimeStepLimit ts = recommend_time_step(w, 2.0);
+  const TimeStepLimit ts = recommend_time_step(w, 2.0, 0.02, /*with_nodes=*/false);
   const double dt = ts.dt;
   std::cout << "[collapse] dt = " << dt << " s, limit: " << ts.limit << "\n";
-  w.advance(0.35, dt);  // settle behind the gate
+  w.advance(0.45, dt);  // fall and settle behind the gate
   auto extent = [&](double& front, double& top) {
     front = top = 0;
     for (std::size_t k = 0; k < w.grains().size(); ++k) {

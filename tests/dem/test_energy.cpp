@@ -26,7 +26,7 @@ double max_relative_drift(Integrator integ) {
     g.push_back({static_cast<std::uint64_t>(k), x, {u(rng), u(rng), u(rng)}, {}, 0.01, 2500});
   }
   w.add_grains(g);
-  const TimeStepLimit t = recommend_time_step(w, 1.0);  // t_c/50 at 1 m/s, above any speed here
+  const TimeStepLimit t = recommend_time_step(w, 1.0, 0.02, false);  // t_c/50 at 1 m/s, above any speed here
   const double e0 = energies(w).total();
   double worst = 0;
   for (int k = 0; k < 100000; ++k) {

@@ -23,7 +23,7 @@ GrainState bounce(Integrator integ, double steps_per_contact) {
   const GrainInit g[2] = {{1, {0, 0, 0.02}, {0.3, 0, -1}, {0, 20, 0}, 0.01, 2500},
                           {2, {0.035, 0, 0.008}, {-0.6, 0, 0}, {}, 0.008, 2500}};
   w.add_grains(g);
-  const double dt = recommend_time_step(w, 1.0, 1.0).dt / steps_per_contact;
+  const double dt = recommend_time_step(w, 1.0, 1.0, false).dt / steps_per_contact;
   w.advance(0.1, dt);
   return w.grains();
 }

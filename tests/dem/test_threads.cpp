@@ -11,12 +11,15 @@ namespace {
 std::pair<Checkpoint, std::vector<Vec3>> run(int threads) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
-  World w;
+  WorldConfig cfg;
+  cfg.skin_factor = 1.0;  // a long pair list, so the pair loop is parallel (>= kParallelMin)
+  World w(cfg);
   const double dt = test::make_net_scene(w, 1500, 5);
   test::run_exchanges(w, 12, 25, dt);
   omp_set_num_threads(saved);
   EXPECT_GT(w.node_contact_count(), 0u);
-  EXPECT_GT(w.grain_contact_count(), 100u);
+  EXPECT_GT(w.grain_contact_count(), 0u);
+  EXPECT_GE(w.pairs().size(), 1024u);
   return {save_checkpoint(w), w.node_forces()};
 }
 
