@@ -25,7 +25,7 @@ void for_each_contact(const World& world, F&& f) {
       WallContacts wc;
       wall_contacts(w, s.x[k], s.radius[k], wc);
       for (int c = 0; c < wc.size; ++c)
-        f(k, wc.c[c].overlap, s.radius[k], s.radius[k], world.law(Interaction::kGrainWall));
+        f(k, wc[c].overlap, s.radius[k], s.radius[k], world.law(Interaction::kGrainWall));
     }
   }
   const NodeSet& nodes = world.nodes();

@@ -1,5 +1,6 @@
-#include "dem_solver/physics/parallel.hpp"
 #include "dem_solver/physics/integrator.hpp"
+
+#include "dem_solver/physics/parallel.hpp"
 
 namespace dfb::dem {
 
@@ -70,24 +71,25 @@ void predict(Integrator kind, GrainState& s, double dt) {
   }
 }
 
+void correct_one(Integrator kind, GrainState& s, std::size_t k, const Vec3& acc,
+                 const Vec3& ang_acc, double dt) {
+  if (kind == Integrator::kGear5) {
+    gear_correct(s.x[k], s.v[k], s.a[k], s.x3[k], s.x4[k], s.x5[k], acc, dt);
+    gear_correct(s.phi[k], s.w[k], s.dw[k], s.phi3[k], s.phi4[k], s.phi5[k], ang_acc, dt);
+    return;
+  }
+  s.a[k] = acc;
+  s.v[k] += acc * (0.5 * dt);
+  s.dw[k] = ang_acc;
+  s.w[k] += ang_acc * (0.5 * dt);
+}
+
 void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
              const std::vector<Vec3>& ang_acc, double dt) {
   const long n = static_cast<long>(s.size());
-  if (kind == Integrator::kGear5) {
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (long k = 0; k < n; ++k) {
-      gear_correct(s.x[k], s.v[k], s.a[k], s.x3[k], s.x4[k], s.x5[k], acc[k], dt);
-      gear_correct(s.phi[k], s.w[k], s.dw[k], s.phi3[k], s.phi4[k], s.phi5[k], ang_acc[k], dt);
-    }
-    return;
-  }
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long k = 0; k < n; ++k) {
-    s.a[k] = acc[k];
-    s.v[k] += acc[k] * (0.5 * dt);
-    s.dw[k] = ang_acc[k];
-    s.w[k] += ang_acc[k] * (0.5 * dt);
-  }
+  for (long k = 0; k < n; ++k)
+    correct_one(kind, s, static_cast<std::size_t>(k), acc[k], ang_acc[k], dt);
 }
 
 }  // namespace dfb::dem

@@ -18,6 +18,10 @@ inline constexpr double kGearC[6] = {3.0 / 16.0,  251.0 / 360.0, 1.0,
 /// derivatives. OpenMP-parallel per grain (no reductions: thread-count independent).
 void predict(Integrator kind, GrainState& s, double dt);
 
+/// Corrector for one grain (the kernel of correct(); World fuses it into its force loop).
+void correct_one(Integrator kind, GrainState& s, std::size_t k, const Vec3& acc,
+                 const Vec3& ang_acc, double dt);
+
 /// Applies the corrector with the new accelerations acc/ang_acc (per grain, from the forces at
 /// the predicted state).
 void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,

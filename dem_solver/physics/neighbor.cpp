@@ -1,10 +1,11 @@
 #include "dem_solver/physics/neighbor.hpp"
-#include "dem_solver/physics/parallel.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "dem_solver/physics/parallel.hpp"
 
 namespace dfb::dem {
 

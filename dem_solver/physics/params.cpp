@@ -14,8 +14,8 @@ std::string range_message(std::string_view which, std::string_view name, double 
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, value);
   std::ostringstream os;
-  os << which << "." << name << " = " << std::string_view(buf, res.ptr) << " is outside the allowed range "
-     << range;
+  os << which << "." << name << " = " << std::string_view(buf, res.ptr)
+     << " is outside the allowed range " << range;
   return os.str();
 }
 

@@ -88,15 +88,15 @@ void mesh_contacts(const TriMesh& m, const Vec3& c, double r, WallContacts& out)
     // deepest, so a flat mesh pushes like a single plane.
     int same = -1;
     for (int k = 0; k < found.size; ++k) {
-      if (dot(found.c[k].normal, n) > 1.0 - 1e-9) same = k;
+      if (dot(found[k].normal, n) > 1.0 - 1e-9) same = k;
     }
     if (same < 0) {
       found.push(n, r - dist);
-    } else if (r - dist > found.c[same].overlap) {
-      found.c[same] = {n, r - dist};
+    } else if (r - dist > found[same].overlap) {
+      found.set(same, n, r - dist);
     }
   }
-  for (int k = 0; k < found.size; ++k) out.push(found.c[k].normal, found.c[k].overlap);
+  for (int k = 0; k < found.size; ++k) out.push(found[k].normal, found[k].overlap);
 }
 
 [[noreturn]] void bad(const std::string& msg) {

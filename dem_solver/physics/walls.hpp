@@ -50,14 +50,24 @@ struct WallContact {
   double overlap = 0.0;
 };
 
-/// Fixed-capacity list (no allocation in the force loop).
+/// Fixed-capacity list, deliberately left uninitialised beyond `size` (it is created per grain
+/// and wall in the force loop, where zeroing it cost more than the geometry).
 struct WallContacts {
   static constexpr int kCapacity = 8;
-  std::array<WallContact, kCapacity> c;
   int size = 0;
   void push(const Vec3& n, double xi) {
-    if (size < kCapacity) c[size++] = {n, xi};
+    if (size < kCapacity) set(size++, n, xi);
   }
+  void set(int k, const Vec3& n, double xi) {
+    nx[k] = n.x;
+    ny[k] = n.y;
+    nz[k] = n.z;
+    xi_[k] = xi;
+  }
+  WallContact operator[](int k) const { return {{nx[k], ny[k], nz[k]}, xi_[k]}; }
+
+ private:
+  double nx[kCapacity], ny[kCapacity], nz[kCapacity], xi_[kCapacity];
 };
 
 /// Appends the contacts of sphere (centre, radius) with `wall` to `out`.

@@ -1,4 +1,3 @@
-#include "dem_solver/physics/parallel.hpp"
 #include "dem_solver/physics/world.hpp"
 
 #include <algorithm>
@@ -6,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "dem_solver/physics/parallel.hpp"
 
 namespace dfb::dem {
 
@@ -127,32 +128,16 @@ std::vector<Vec3> World::node_forces() const {
   return f;
 }
 
-void World::accelerations(const std::vector<Vec3>& f, const std::vector<Vec3>& t) {
-  const long n = static_cast<long>(s_.size());
-  acc_.resize(s_.size());
-  ang_acc_.resize(s_.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long k = 0; k < n; ++k) {
-    acc_[k] = f[k] * (1.0 / s_.mass[k]) + cfg_.gravity;
-    ang_acc_[k] = t[k] * (1.0 / s_.inertia[k]);
-  }
-}
-
 void World::step(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::invalid_argument(range_message("World::step", "dt", dt, "(0, inf) s"));
   if (!primed_) {
     // Initial accelerations at t (no history is advanced: dt = 0, impulses unchanged).
-    compute_forces(0.0, force_, torque_);
-    accelerations(force_, torque_);
-    s_.a = acc_;
-    s_.dw = ang_acc_;
+    forces_and_correct(0.0, false);
     primed_ = true;
   }
   predict(cfg_.integrator, s_, dt);
-  compute_forces(dt, force_, torque_);
-  accelerations(force_, torque_);
-  correct(cfg_.integrator, s_, acc_, ang_acc_, dt);
+  forces_and_correct(dt, true);
   time_ += dt;
   ++steps_;
 }

@@ -107,12 +107,12 @@ class World {
  private:
   void rebuild_neighbours();
   bool needs_rebuild() const;
-  void compute_forces(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque);
+  /// Forces at the current (predicted) state, then the corrector (or, when priming, only the
+  /// accelerations). dt advances the springs.
+  void forces_and_correct(double dt, bool apply_corrector);
   void grain_grain_forces(double dt);
-  void gather_pair_forces(std::vector<Vec3>& force, std::vector<Vec3>& torque) const;
-  void wall_forces(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque);
-  void node_forces_step(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque);
-  void accelerations(const std::vector<Vec3>& f, const std::vector<Vec3>& t);
+  void node_forces_step(double dt);
+  void grain_loop(double dt, bool apply_corrector);
   void rebuild_index();
 
   WorldConfig cfg_;
@@ -136,7 +136,8 @@ class World {
   double exchange_time_ = 0.0;
   NodeSprings springs_;
 
-  std::vector<Vec3> force_, torque_, acc_, ang_acc_;
+  std::vector<Vec3> nf_, nt_;  // node contact force/torque per grain (if any nodes)
+  bool has_node_forces_ = false;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   bool primed_ = false;

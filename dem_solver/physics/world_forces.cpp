@@ -78,59 +78,15 @@ void World::grain_grain_forces(double dt) {
   n_grain_contacts_ = count;
 }
 
-void World::gather_pair_forces(std::vector<Vec3>& force, std::vector<Vec3>& torque) const {
-  const long n = static_cast<long>(s_.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long k = 0; k < n; ++k) {
-    Vec3 f = s_.ext_force[k], t = s_.ext_torque[k];
-    for (std::uint32_t e = inc_start_[k]; e < inc_start_[k + 1]; ++e) {
-      const std::uint32_t p = inc_[e] >> 1;
-      if (!touching_[p]) continue;
-      if ((inc_[e] & 1u) == 0) {
-        f += pf_[p];
-        t += pti_[p];
-      } else {
-        f -= pf_[p];
-        t += ptj_[p];
-      }
-    }
-    force[k] = f;
-    torque[k] = t;
-  }
-}
-
-void World::wall_forces(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque) {
-  if (walls_.empty()) {
-    n_wall_contacts_ = 0;
-    return;
-  }
-  const ContactLaw& law = laws_[1];
-  const long n = static_cast<long>(s_.size());
-  std::size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count) if (n >= kParallelMin)
-  for (long k = 0; k < n; ++k) {
-    const double r = s_.radius[k];
-    for (const Wall& w : walls_) {
-      WallContacts wc;
-      wall_contacts(w, s_.x[k], r, wc);
-      for (int c = 0; c < wc.size; ++c) {
-        ContactGeometry g{wc.c[c].normal, wc.c[c].overlap, r, r, 0.0};
-        const ContactKinematics kin{s_.v[k], s_.w[k], {}, {}};
-        const ContactResult res = evaluate_contact(law, g, kin, dt, nullptr);
-        force[k] += res.force;
-        torque[k] += res.torque_i;
-        ++count;
-      }
-    }
-  }
-  n_wall_contacts_ = count;
-}
-
-void World::node_forces_step(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque) {
+void World::node_forces_step(double dt) {
+  has_node_forces_ = false;
   if (nodes_.id.empty()) {
     springs_.clear();
     return;
   }
+  has_node_forces_ = true;
+  nf_.assign(s_.size(), Vec3{});
+  nt_.assign(s_.size(), Vec3{});
   const ContactLaw& law = laws_[2];
   const std::size_t m = nodes_.id.size(), n = s_.size();
   // Node positions at the time of this force evaluation (end of the step being taken).
@@ -204,22 +160,74 @@ void World::node_forces_step(double dt, std::vector<Vec3>& force, std::vector<Ve
       if (auto it = springs_.find(key); it != springs_.end()) zeta = it->second;
       const ContactResult res = evaluate_contact(law, g, kin, dt, &zeta);
       next[key] = zeta;
-      force[k] += res.force;
-      torque[k] += res.torque_i;
+      nf_[k] += res.force;
+      nt_[k] += res.torque_i;
       node_impulse_[a] -= res.force * dt;
     }
   }
   springs_.swap(next);
 }
 
-void World::compute_forces(double dt, std::vector<Vec3>& force, std::vector<Vec3>& torque) {
-  force.resize(s_.size());
-  torque.resize(s_.size());
+// Per grain, in a fixed order: external load, pair forces (partner order), node forces, walls;
+// then the accelerations. One pass over the grains.
+void World::grain_loop(double dt, bool apply_corrector) {
+  const ContactLaw& law = laws_[1];
+  const long n = static_cast<long>(s_.size());
+  const bool walls = !walls_.empty();
+  std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count) if (n >= kParallelMin)
+  for (long k = 0; k < n; ++k) {
+    Vec3 f = s_.ext_force[k], t = s_.ext_torque[k];
+    for (std::uint32_t e = inc_start_[k]; e < inc_start_[k + 1]; ++e) {
+      const std::uint32_t p = inc_[e] >> 1;
+      if (!touching_[p]) continue;
+      if ((inc_[e] & 1u) == 0) {
+        f += pf_[p];
+        t += pti_[p];
+      } else {
+        f -= pf_[p];
+        t += ptj_[p];
+      }
+    }
+    if (has_node_forces_) {
+      f += nf_[k];
+      t += nt_[k];
+    }
+    if (walls) {
+      const double r = s_.radius[k];
+      for (const Wall& w : walls_) {
+        WallContacts wc;
+        wall_contacts(w, s_.x[k], r, wc);
+        for (int c = 0; c < wc.size; ++c) {
+          const WallContact con = wc[c];
+          const ContactGeometry g{con.normal, con.overlap, r, r, 0.0};
+          const ContactKinematics kin{s_.v[k], s_.w[k], {}, {}};
+          const ContactResult res = evaluate_contact(law, g, kin, dt, nullptr);
+          f += res.force;
+          t += res.torque_i;
+          ++count;
+        }
+      }
+    }
+    const Vec3 acc = f * (1.0 / s_.mass[k]) + cfg_.gravity;
+    const Vec3 ang = t * (1.0 / s_.inertia[k]);
+    // Grain k's own state is no longer read by anyone in this pass (pair and node forces are
+    // done), so its corrector can run here, saving a pass over the state.
+    if (apply_corrector) {
+      correct_one(cfg_.integrator, s_, static_cast<std::size_t>(k), acc, ang, dt);
+    } else {
+      s_.a[k] = acc;
+      s_.dw[k] = ang;
+    }
+  }
+  n_wall_contacts_ = count;
+}
+
+void World::forces_and_correct(double dt, bool apply_corrector) {
   if (needs_rebuild()) rebuild_neighbours();
   grain_grain_forces(dt);
-  gather_pair_forces(force, torque);
-  wall_forces(dt, force, torque);
-  node_forces_step(dt, force, torque);
+  node_forces_step(dt);
+  grain_loop(dt, apply_corrector);
 }
 
 }  // namespace dfb::dem

@@ -65,15 +65,15 @@ TEST(DemCollapse, ColumnCollapseRunoutIsReported) {
   extent(front, h);
   const Energies e = energies(w);
   const double a = h0 / l0, runout = (front - l0) / l0;
-  std::cout << "[collapse] aspect ratio a = " << a << ", H0 = " << h0 << " m, runout (Lf-L0)/L0 = "
-            << runout << ", Hf/H0 = " << h / h0 << ", kinetic energy at end = "
-            << e.translational + e.rotational << " J\n";
+  std::cout << "[collapse] aspect ratio a = " << a << ", H0 = " << h0
+            << " m, runout (Lf-L0)/L0 = " << runout << ", Hf/H0 = " << h / h0
+            << ", kinetic energy at end = " << e.translational + e.rotational << " J\n";
   RecordProperty("aspect_ratio", std::to_string(a));
   RecordProperty("runout", std::to_string(runout));
   RecordProperty("final_height_ratio", std::to_string(h / h0));
   EXPECT_GT(a, 1.0);
-  EXPECT_GT(runout, 0.3);  // it spread
-  EXPECT_LT(h / h0, 0.9);  // and lost height
+  EXPECT_GT(runout, 0.3);    // it spread
+  EXPECT_LT(h / h0, 0.9);    // and lost height
   EXPECT_LT(front, length);  // without reaching the end wall
   EXPECT_LT(max_overlap_ratio(w).ratio, 0.05);
   DivergenceLimits lim;

@@ -22,11 +22,13 @@ double max_relative_drift(Integrator integ) {
   std::uniform_real_distribution<double> u(-0.5, 0.5);
   std::vector<GrainInit> g;
   for (int k = 0; k < 64; ++k) {
-    const Vec3 x{0.0125 + 0.025 * (k % 4), 0.0125 + 0.025 * ((k / 4) % 4), 0.0125 + 0.025 * (k / 16)};
+    const Vec3 x{0.0125 + 0.025 * (k % 4), 0.0125 + 0.025 * ((k / 4) % 4),
+                 0.0125 + 0.025 * (k / 16)};
     g.push_back({static_cast<std::uint64_t>(k), x, {u(rng), u(rng), u(rng)}, {}, 0.01, 2500});
   }
   w.add_grains(g);
-  const TimeStepLimit t = recommend_time_step(w, 1.0, 0.02, false);  // t_c/50 at 1 m/s, above any speed here
+  const TimeStepLimit t =
+      recommend_time_step(w, 1.0, 0.02, false);  // t_c/50 at 1 m/s, above any speed here
   const double e0 = energies(w).total();
   double worst = 0;
   for (int k = 0; k < 100000; ++k) {

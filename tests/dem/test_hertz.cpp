@@ -80,7 +80,8 @@ TEST_P(DemHertzImpact, OverlapForceDurationWithinOnePercentAndConverging) {
     const double err = std::max({e_xi, e_t});
     // Converging: each halving of dt must not increase the error (floor 1e-7: sampling of the
     // peak and round-off).
-    EXPECT_TRUE(err <= prev_err || err < 1e-7) << "n=" << n << " err=" << err << " prev=" << prev_err;
+    EXPECT_TRUE(err <= prev_err || err < 1e-7)
+        << "n=" << n << " err=" << err << " prev=" << prev_err;
     prev_err = err;
   }
 }

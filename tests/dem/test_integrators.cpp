@@ -31,13 +31,14 @@ GrainState bounce(Integrator integ, double steps_per_contact) {
 double difference(const GrainState& a, const GrainState& b) {
   double d = 0;
   for (std::size_t k = 0; k < a.size(); ++k)
-    d = std::max({d, norm(a.x[k] - b.x[k]) / 0.01, norm(a.v[k] - b.v[k]),
-                  0.01 * norm(a.w[k] - b.w[k])});
+    d = std::max(
+        {d, norm(a.x[k] - b.x[k]) / 0.01, norm(a.v[k] - b.v[k]), 0.01 * norm(a.w[k] - b.w[k])});
   return d;  // positions in radii, velocities in m/s (impact speed ~1 m/s)
 }
 
 TEST(DemIntegrators, GearAndVerletAgreeAndConverge) {
-  const double d50 = difference(bounce(Integrator::kGear5, 50), bounce(Integrator::kVelocityVerlet, 50));
+  const double d50 =
+      difference(bounce(Integrator::kGear5, 50), bounce(Integrator::kVelocityVerlet, 50));
   const double d200 =
       difference(bounce(Integrator::kGear5, 200), bounce(Integrator::kVelocityVerlet, 200));
   RecordProperty("difference_50", std::to_string(d50));

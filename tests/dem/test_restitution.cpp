@@ -18,8 +18,8 @@ TEST(DemRestitution, ReferenceMatchesPublishedExpansion) {
   EXPECT_EQ(restitution_of_damping_number(0.0), 1.0);
   // First order: (1 - e)/delta -> C1 = 2 (5/4)^{3/5} (2/5) B(3/5, 3/2) = 1.1533 (energy loss along
   // the elastic trajectory, derived in docs/dem.md).
-  EXPECT_NEAR((1 - restitution_of_damping_number(1e-3)) / 1e-3, kRestitutionC1 - kRestitutionC2 * 1e-3,
-              1e-4);
+  EXPECT_NEAR((1 - restitution_of_damping_number(1e-3)) / 1e-3,
+              kRestitutionC1 - kRestitutionC2 * 1e-3, 1e-4);
   for (double delta : {0.005, 0.01, 0.02}) {
     const double series = 1 - kRestitutionC1 * delta + kRestitutionC2 * delta * delta;
     // C1 is published to 4 digits (+-5e-5 delta). C2 = 0.7982 = (3/5) C1^2 comes from an
