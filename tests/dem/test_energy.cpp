@@ -38,21 +38,22 @@ double max_relative_drift(Integrator integ) {
   return std::max(worst, std::abs(energies(w).total() / e0 - 1));
 }
 
-// Bound: per collision the energy error of a 50-step Hertz contact is ~1e-5 (test_hertz shows
-// overlap/duration errors of that order); the grains undergo a few thousand collisions in
-// 1e5 steps, and the errors of a time-reversible scheme do not accumulate systematically.
-// 2e-3 detects any real drift (a missing force term or wrong corrector coefficient gives
-// errors of order one).
+// Bound: a 50-step Hertz contact has an energy error of ~1e-5 of the impact energy while it
+// lasts (test_hertz shows overlap/duration errors of that order) and both schemes return it
+// at separation up to a smaller residue; measured max error over 1e5 steps (64 grains,
+// thousands of collisions): 1.7e-5 (Gear) and 1.9e-5 (Verlet). 2e-4 leaves a factor 10 and
+// still catches a real drift (a missing force term or a wrong corrector coefficient gives
+// errors of order 1e-2 to 1).
 TEST(DemEnergy, VerletConservesEnergyOver1e5Steps) {
   const double drift = max_relative_drift(Integrator::kVelocityVerlet);
   RecordProperty("max_relative_energy_error", std::to_string(drift));
-  EXPECT_LT(drift, 2e-3);
+  EXPECT_LT(drift, 2e-4);
 }
 
 TEST(DemEnergy, GearConservesEnergyOver1e5Steps) {
   const double drift = max_relative_drift(Integrator::kGear5);
   RecordProperty("max_relative_energy_error", std::to_string(drift));
-  EXPECT_LT(drift, 2e-3);
+  EXPECT_LT(drift, 2e-4);
 }
 
 }  // namespace
