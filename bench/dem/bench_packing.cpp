@@ -1,13 +1,14 @@
 // Particle-steps per second and contacts per grain for settled dense packings of 1e3, 1e4,
 // 1e5 frictional Hertz grains (paper law: Hertz + viscoelastic damping + viscous/Coulomb
 // tangential), Gear integrator, on 1 and 2 OpenMP threads.
-// Packing: grains (radii uniform in [0.9, 1] r_max) on an FCC lattice of nearest-neighbour
-// distance 2 r_max (solid fraction ~0.63) in a box, relaxed under gravity for kSettleSteps
+// Packing: grains (radii uniform in [0.95, 1] r_max) on an FCC lattice of nearest-neighbour
+// distance 2 r_max (solid fraction ~0.69) in a box, relaxed under gravity for kSettleSteps
 // steps; the timed steps continue that run.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <random>
@@ -20,7 +21,7 @@ namespace dfb::dem {
 namespace {
 
 constexpr double kRmax = 0.002, kRho = 2500;
-constexpr int kSettleSteps = 4000, kStepsPerIteration = 10;
+constexpr int kSettleSteps = 6000, kStepsPerIteration = 10;
 
 struct Packing {
   World world;
@@ -45,7 +46,7 @@ std::unique_ptr<Packing> make_packing(std::size_t n) {
   const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n) / 4.0)));
   const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
   std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> ur(0.9 * kRmax, kRmax);
+  std::uniform_real_distribution<double> ur(0.95 * kRmax, kRmax);
   std::vector<GrainInit> g;
   for (int z = 0; g.size() < n; ++z)
     for (int y = 0; y < side && g.size() < n; ++y)
@@ -75,9 +76,14 @@ void BM_DenseStep(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(1));
   Packing pk = {packing(n).world, packing(n).dt};  // copy: every run starts from the same state
   omp_set_num_threads(threads);
+  // CPU time of all threads, so the per-core rate can be read on a machine shared with others.
+  const std::clock_t c0 = std::clock();
   for (auto _ : state) {
     for (int k = 0; k < kStepsPerIteration; ++k) pk.world.step(pk.dt);
   }
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  const double psteps = static_cast<double>(n * kStepsPerIteration) * static_cast<double>(state.iterations());
+  state.counters["psteps_per_cpu_s"] = psteps / cpu;
   const World& w = pk.world;
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       static_cast<double>(n * kStepsPerIteration), benchmark::Counter::kIsIterationInvariantRate);

@@ -5,11 +5,16 @@
 
 namespace dfb::dem {
 
+double hertz_normal_force_k(const ContactLaw& law, double kappa, double overlap,
+                            double overlap_rate) {
+  const double s = std::sqrt(overlap);
+  const double fn = kappa * (overlap * s + law.p.damping_a * s * overlap_rate);
+  return std::max(fn, 0.0);
+}
+
 double hertz_normal_force(const ContactLaw& law, double r_eff, double overlap,
                           double overlap_rate) {
-  const double s = std::sqrt(overlap);
-  const double fn = law.kappa(r_eff) * (overlap * s + law.p.damping_a * s * overlap_rate);
-  return std::max(fn, 0.0);
+  return hertz_normal_force_k(law, law.kappa(r_eff), overlap, overlap_rate);
 }
 
 Vec3 viscous_tangential_force(const ContactLaw& law, const Vec3& u_t, double fn) {
@@ -54,7 +59,8 @@ ContactResult evaluate_contact(const ContactLaw& law, const ContactGeometry& g,
   // Velocity of i's surface point relative to j's at the contact point.
   const Vec3 v_rel = (k.v_i + cross(k.w_i, n * (-g.arm_i))) - (k.v_j + cross(k.w_j, n * g.arm_j));
   const double vn = dot(v_rel, n);
-  const double fn = hertz_normal_force(law, g.r_eff, g.overlap, -vn);
+  const double kappa = g.kappa > 0.0 ? g.kappa : law.kappa(g.r_eff);
+  const double fn = hertz_normal_force_k(law, kappa, g.overlap, -vn);
   const Vec3 u_t = v_rel - n * vn;
   Vec3 ft;
   if (law.p.tangential == TangentialModel::kSpring && zeta != nullptr) {

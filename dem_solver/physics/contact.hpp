@@ -14,6 +14,7 @@ struct ContactGeometry {
   double r_eff = 0.0;
   double arm_i = 0.0;
   double arm_j = 0.0;
+  double kappa = 0.0;  ///< law.kappa(r_eff) if the caller has it cached; 0: computed
 };
 
 /// Velocities of the two bodies (partner j: wall/node velocity, zero spin).
@@ -31,6 +32,9 @@ struct ContactResult {
 
 /// Normal part: F_n = kappa (xi^{3/2} + A sqrt(xi) dxi/dt), clamped at 0 (no adhesion).
 double hertz_normal_force(const ContactLaw& law, double r_eff, double overlap, double overlap_rate);
+/// Same with kappa given.
+double hertz_normal_force_k(const ContactLaw& law, double kappa, double overlap,
+                            double overlap_rate);
 
 /// Tangential viscous part (paper eq. tang): -u_t/|u_t| min(gamma|u_t|, mu F_n).
 Vec3 viscous_tangential_force(const ContactLaw& law, const Vec3& u_t, double fn);

@@ -32,6 +32,7 @@ void World::set_contact_params(Interaction which, const ContactParams& p) {
                                 ".tangential = spring is not supported (only grain_node "
                                 "contacts keep springs); use viscous");
   laws_[k] = make_contact_law(p, kInteractionName[k]);
+  list_valid_ = false;  // per-pair constants (kappa) are cached at rebuild
 }
 
 void World::add_wall(const Wall& w) {

@@ -127,6 +127,7 @@ class World {
   double skin_ = 0.0;
   bool list_valid_ = false;
   std::vector<std::uint32_t> inc_start_, inc_;  // per grain: 2*pair + side, partner order
+  std::vector<double> pair_reff_, pair_kappa_;  // per pair, from the radii at rebuild
   std::vector<Vec3> pf_, pti_, ptj_;
   std::vector<unsigned char> touching_;
 

@@ -45,6 +45,13 @@ void World::rebuild_neighbours() {
     inc_[fill[pairs_.i[p]]++] = static_cast<std::uint32_t>(2 * p);
     inc_[fill[pairs_.j[p]]++] = static_cast<std::uint32_t>(2 * p + 1);
   }
+  pair_reff_.resize(np);
+  pair_kappa_.resize(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    const double ri = s_.radius[pairs_.i[p]], rj = s_.radius[pairs_.j[p]];
+    pair_reff_[p] = ri * rj / (ri + rj);
+    pair_kappa_[p] = laws_[0].kappa(pair_reff_[p]);
+  }
   pf_.resize(np);
   pti_.resize(np);
   ptj_.resize(np);
@@ -66,7 +73,7 @@ void World::grain_grain_forces(double dt) {
       continue;
     }
     const double dist = std::sqrt(dist2);
-    ContactGeometry g{d * (1.0 / dist), reach - dist, ri * rj / reach, ri, rj};
+    const ContactGeometry g{d * (1.0 / dist), reach - dist, pair_reff_[p], ri, rj, pair_kappa_[p]};
     const ContactKinematics kin{s_.v[i], s_.w[i], s_.v[j], s_.w[j]};
     const ContactResult r = evaluate_contact(law, g, kin, dt, nullptr);
     pf_[p] = r.force;
