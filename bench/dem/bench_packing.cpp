@@ -82,7 +82,8 @@ void BM_DenseStep(benchmark::State& state) {
     for (int k = 0; k < kStepsPerIteration; ++k) pk.world.step(pk.dt);
   }
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  const double psteps = static_cast<double>(n * kStepsPerIteration) * static_cast<double>(state.iterations());
+  const double psteps =
+      static_cast<double>(n * kStepsPerIteration) * static_cast<double>(state.iterations());
   state.counters["psteps_per_cpu_s"] = psteps / cpu;
   const World& w = pk.world;
   state.counters["particle_steps_per_s"] = benchmark::Counter(

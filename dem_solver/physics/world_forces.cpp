@@ -137,6 +137,7 @@ void World::node_forces_step(double dt) {
     for (std::size_t a = 0; a < m; ++a) items[fill[cidx[a]]++] = static_cast<std::uint32_t>(a);
   }
   NodeSprings next;
+  std::vector<std::uint32_t> cand;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3& c = s_.x[k];
     const double r = s_.radius[k];
@@ -147,7 +148,7 @@ void World::node_forces_step(double dt) {
     cell_of(c - Vec3{r, r, r}, c0);
     cell_of(c + Vec3{r, r, r}, c1);
     // Visit candidate nodes in increasing node index for a fixed summation order.
-    std::vector<std::uint32_t> cand;
+    cand.clear();
     for (long z = c0[2]; z <= c1[2]; ++z)
       for (long y = c0[1]; y <= c1[1]; ++y)
         for (long x = c0[0]; x <= c1[0]; ++x) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "dem_solver/physics/timestep.hpp"
 #include "helpers.hpp"
@@ -86,11 +87,15 @@ TEST_P(DemHertzImpact, OverlapForceDurationWithinOnePercentAndConverging) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, DemHertzImpact,
-                         ::testing::Values(Case{false, Integrator::kGear5},
-                                           Case{true, Integrator::kGear5},
-                                           Case{false, Integrator::kVelocityVerlet},
-                                           Case{true, Integrator::kVelocityVerlet}));
+INSTANTIATE_TEST_SUITE_P(
+    All, DemHertzImpact,
+    ::testing::Values(Case{false, Integrator::kGear5}, Case{true, Integrator::kGear5},
+                      Case{false, Integrator::kVelocityVerlet},
+                      Case{true, Integrator::kVelocityVerlet}),
+    [](const ::testing::TestParamInfo<Case>& param_info) {
+      return std::string(param_info.param.wall ? "SphereWall" : "SphereSphere") +
+             (param_info.param.integ == Integrator::kGear5 ? "Gear" : "Verlet");
+    });
 
 }  // namespace
 }  // namespace dfb::dem
