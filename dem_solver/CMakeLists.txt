@@ -1,2 +1,21 @@
+# DEM physics library: pure kernels (contact laws, walls, neighbour search, integrators, world).
+# No protocol, I/O or clock here; the driver lives beside it.
+add_library(dfb_dem_physics STATIC
+  physics/params.cpp
+  physics/restitution.cpp
+  physics/contact.cpp
+  physics/walls.cpp
+  physics/neighbor.cpp
+  physics/integrator.cpp
+  physics/world.cpp
+  physics/world_forces.cpp
+  physics/checkpoint.cpp
+  physics/generate.cpp
+  physics/timestep.cpp
+  physics/diagnostics.cpp)
+target_include_directories(dfb_dem_physics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dfb_dem_physics PUBLIC OpenMP::OpenMP_CXX PRIVATE dfb_warnings)
+
+# The program: protocol participant and standalone runner.
 add_executable(dem_solver driver/main.cpp)
 target_link_libraries(dem_solver PRIVATE dfb_participant dfb_warnings)
