@@ -17,5 +17,6 @@ target_include_directories(dfb_dem_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dfb_dem_physics PUBLIC OpenMP::OpenMP_CXX PRIVATE dfb_warnings)
 
 # The program: protocol participant and standalone runner.
-add_executable(dem_solver driver/main.cpp)
-target_link_libraries(dem_solver PRIVATE dfb_participant dfb_warnings)
+add_executable(dem_solver driver/main.cpp driver/dem_adapter.cpp driver/dem_scene.cpp)
+target_link_libraries(dem_solver PRIVATE dfb_dem_physics dfb_participant dfb_scene dfb_io
+                                         dfb_warnings)

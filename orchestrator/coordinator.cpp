@@ -125,6 +125,8 @@ class Run {
       if (peers_) peers_->shutdown_all("run stopped: another solver failed");
     }
     report_.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (loop_started_ && report_.loop_seconds == 0)  // the loop was cut short
+      report_.loop_seconds = std::chrono::duration<double>(Clock::now() - *loop_started_).count();
     finish();
     return code;
   }
@@ -243,6 +245,7 @@ class Run {
   void loop() {
     // Wall-time accounting covers the window loop only (start-up is reported as wall time).
     for (const auto& role : peers_->roles()) peers_->at(role).timing = Timing{};
+    loop_started_ = Clock::now();
     for (const char* f : {"barrier_force", "barrier_force_x", "barrier_force_y", "barrier_force_z"})
       series_.set_unit(f, "N");
     series_.set_unit("stable_dt", "s");
@@ -432,6 +435,7 @@ class Run {
   io::Series series_;
   ReportData report_;
   std::string scene_sha_;
+  std::optional<Clock::time_point> loop_started_;
   std::uint64_t checkpoint_every_ = 0;
   std::size_t checkpoint_keep_ = 2;
   bool resume_ = false;

@@ -27,6 +27,8 @@ def main():
         f = h5py.File(path, "r")
     except OSError as e:
         sys.exit(f"plot_series: cannot open {path}: {e}")
+    if not list(f.keys()):
+        sys.exit(f"plot_series: {path} holds no time series (did the run stop before its first window?)")
     figures = args.figures
     if not figures:
         if "orchestrator" in f:
@@ -43,6 +45,8 @@ def main():
             sys.exit(f"plot_series: no figure '{name}' in {path}; known: {known}")
         ds = f[source][key]
         unit = ds.attrs.get("unit", "")
+        if isinstance(unit, bytes):
+            unit = unit.decode()
         ax.plot(f[source]["time"][:], ds[:], label=f"{name}" + (f" [{unit}]" if unit else ""))
     ax.set_xlabel("time [s]")
     ax.grid(True, alpha=0.3)

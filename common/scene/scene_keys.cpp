@@ -52,6 +52,9 @@ struct Builder {
             const std::string& doc) {
     value(key(path, Type::vec3, doc), std::move(def), unit);
   }
+  void boolean(const std::string& path, std::string def, const std::string& doc) {
+    value(key(path, Type::boolean, doc), std::move(def));
+  }
   void str(const std::string& path, std::optional<std::string> def, const std::string& doc) {
     value(key(path, Type::string, doc), std::move(def));
   }
@@ -125,12 +128,56 @@ void declare_grains(Builder& b) {
         "Dynamic friction angle psi (Coulomb limit tan psi F_n).");
   b.num("grains.impact_speed", "m/s", "10", kPositive,
         "Largest impact speed expected; sets the Hertz contact time and so the DEM step.");
+  b.num("grains.shear_damping", "N s/m", "1e5", kNonNegative,
+        "Tangential viscous coefficient gamma of grain-grain and grain-wall contacts.");
+  b.num("grains.node_spring_stiffness", "N/m", "1e6", kPositive,
+        "Stiffness k of the static-friction spring of a grain-barrier contact.");
+  b.num("grains.node_spring_limit", "m", "0.1", kPositive,
+        "Elongation at which a grain-barrier friction spring is released.");
+  b.choice("grains.integrator", "gear5", {"gear5", "verlet"},
+           "Time integration: Gear 5th-order predictor-corrector (the paper's) or velocity "
+           "Verlet.");
+  b.num("grains.time_step_safety", "", "0.02", Range{0, 1, true, false},
+        "DEM step as a fraction of the shortest Hertz contact time at grains.impact_speed.");
+  b.num("grains.max_overlap_ratio", "", "0.1", kPositive,
+        "Largest overlap / radius accepted; above it the DEM stops with a divergence.");
+  b.section("grains.generate", "Grains drawn at random, without overlap, inside a box.");
+  b.integer("grains.generate.count", "0", kNonNegative,
+            "Number of grains; 0 uses grains.generate.solid_volume.");
+  b.num("grains.generate.solid_volume", "m^3", "0", kNonNegative,
+        "Grains are drawn until their volume reaches this (when count is 0).");
+  b.num("grains.generate.radius_min", "m", "0.1", kPositive, "Smallest radius (uniform draw).");
+  b.num("grains.generate.radius_max", "m", "0.25", kPositive, "Largest radius.");
+  b.vec3("grains.generate.region_min", "m", std::nullopt, "Lower corner of the region.");
+  b.vec3("grains.generate.region_max", "m", std::nullopt, "Upper corner of the region.");
+  b.vec3("grains.generate.velocity", "m/s", "[0, 0, 0]", "Initial velocity of every grain.");
+  b.vec3("grains.generate.dense_min", "m", "[0, 0, 0]",
+         "Lower corner of a sub-region of higher concentration (the flow front).");
+  b.vec3("grains.generate.dense_max", "m", "[0, 0, 0]", "Its upper corner.");
+  b.num("grains.generate.dense_fraction", "", "0", Range{0, 1, false, false},
+        "Share of the grains placed in the dense sub-region; 0: none.");
   b.list("grains.list", "Explicit grains (in addition to generated ones).");
   b.integer("grains.list[].id", std::nullopt, kNonNegative, "Stable id, unique in the run.");
   b.vec3("grains.list[].position", "m", std::nullopt, "Initial centre.");
   b.num("grains.list[].radius", "m", std::nullopt, kPositive, "Radius.");
   b.vec3("grains.list[].velocity", "m/s", "[0, 0, 0]", "Initial velocity.");
   b.vec3("grains.list[].angular_velocity", "rad/s", "[0, 0, 0]", "Initial angular velocity.");
+}
+
+void declare_walls(Builder& b) {
+  b.list("walls", "Rigid walls of the channel, for the grains (and the fluid).");
+  b.choice("walls[].type", std::nullopt, {"plane", "box", "cylinder"}, "Kind of wall.");
+  b.vec3("walls[].point", "m", "[0, 0, 0]", "A point of the plane, or of the cylinder's axis.");
+  b.vec3("walls[].normal", "", "[0, 0, 1]", "Plane normal, pointing to the side grains live on.");
+  b.vec3("walls[].min", "m", "[0, 0, 0]", "Lower corner (box).");
+  b.vec3("walls[].max", "m", "[0, 0, 0]", "Upper corner (box).");
+  b.boolean("walls[].inside", "true",
+            "box or cylinder: grains kept inside (true) or outside (false).");
+  b.vec3("walls[].axis", "", "[1, 0, 0]", "Axis direction of the cylinder.");
+  b.num("walls[].radius", "m", "1", kPositive, "Radius of the cylinder.");
+  b.boolean("walls[].cut", "false",
+            "Keep only the part of the cylinder where (p - point) . cut_normal <= 0 (a half pipe).");
+  b.vec3("walls[].cut_normal", "", "[0, 0, 1]", "Normal of the cut (cylinder).");
 }
 
 void declare_barrier(Builder& b) {
@@ -193,6 +240,7 @@ Schema build() {
   declare_run(b);
   declare_fluid(b);
   declare_grains(b);
+  declare_walls(b);
   declare_barrier(b);
   declare_solvers(b);
   declare_coupling(b);

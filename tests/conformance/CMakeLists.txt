@@ -15,8 +15,11 @@ add_test(NAME conformance.rigid_barrier
                  --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml)
 add_test(NAME conformance.prescribed_grains
          COMMAND conformance ${bin}/prescribed_grains --role dem
-                 --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml)
-foreach(role lbm dem shell)
+                 --scene ${scenes}/prescribed_grains.yaml)
+add_test(NAME conformance.dem_solver
+         COMMAND conformance ${bin}/dem_solver --role dem
+                 --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml --windows 20)
+foreach(role lbm shell)
   add_test(NAME conformance.${role}_solver
            COMMAND conformance ${bin}/${role}_solver --role ${role} --expect-refusal
                    --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml)

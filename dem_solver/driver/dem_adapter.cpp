@@ -1,0 +1,180 @@
+#include "dem_solver/driver/dem_adapter.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+#include <random>
+
+#include "common/error/error.hpp"
+#include "common/io/state_file.hpp"
+#include "common/participant/solver.hpp"
+#include "common/scene/scene.hpp"
+#include "dem_solver/driver/dem_scene.hpp"
+#include "dem_solver/physics/checkpoint.hpp"
+#include "dem_solver/physics/diagnostics.hpp"
+#include "dem_solver/physics/timestep.hpp"
+
+namespace dfb::dem {
+namespace {
+
+class DemSolver : public participant::Solver {
+ public:
+  std::string program() const override { return "dem_solver"; }
+  std::vector<std::string> capabilities() const override { return {"checkpoint"}; }
+
+  participant::TimeStep configure(const participant::ConfigureContext& ctx,
+                                  data::Payload& initial) override {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(ctx.scene.root().section("run").integer("seed")));
+    sw_.emplace(build_world(ctx.scene.root(), rng));
+    with_nodes_ = ctx.coupled("dem-shell");
+    to_lbm_ = ctx.coupled("lbm-dem");
+    limits_.max_overlap_ratio = sw_->max_overlap_ratio;
+    step_ = time_step();
+    if (to_lbm_) {
+      initial.has_grains = true;
+      fill_grains(initial.grains);
+    }
+    return step_;
+  }
+
+  void advance(const participant::Interval& iv, const data::Payload& in,
+               data::Payload& out) override {
+    World& w = sw_->world;
+    if (iv.exchange == 0 && in.has_grain_loads) {
+      const auto& l = in.grain_loads;
+      std::vector<Vec3> f(l.size()), t(l.size());
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        f[i] = {l.force[3 * i], l.force[3 * i + 1], l.force[3 * i + 2]};
+        t[i] = {l.torque[3 * i], l.torque[3 * i + 1], l.torque[3 * i + 2]};
+      }
+      try {
+        w.set_external_loads(l.id, f, t);
+      } catch (const std::exception& e) {
+        throw SolverError(std::string("hydrodynamic loads refused: ") + e.what(), "grain_loads");
+      }
+    }
+    if (in.has_nodes) {
+      NodeSet nodes;
+      nodes.id = in.nodes.id;
+      for (std::size_t i = 0; i < in.nodes.size(); ++i) {
+        const double* p = &in.nodes.position[3 * i];
+        const double* v = &in.nodes.velocity[3 * i];
+        const double* n = &in.nodes.normal[3 * i];
+        nodes.x.push_back({p[0], p[1], p[2]});
+        nodes.v.push_back({v[0], v[1], v[2]});
+        nodes.normal.push_back({n[0], n[1], n[2]});
+      }
+      w.begin_exchange(nodes);
+    }
+    // Exactly `steps` equal steps: the time of each comes from integers via the interval.
+    for (std::uint32_t s = 0; s < iv.steps; ++s) w.step(iv.dt());
+    if (auto d = check_divergence(w, limits_, std::nan(""))) throw SolverError(d->message, d->criterion);
+    if (in.has_nodes) {
+      out.has_node_loads = true;
+      const auto forces = w.node_forces();
+      for (std::size_t i = 0; i < forces.size(); ++i) {
+        const Vec3& f = forces[i];
+        if (f.x == 0 && f.y == 0 && f.z == 0) continue;  // only loaded nodes travel
+        out.node_loads.id.push_back(w.nodes().id[i]);
+        out.node_loads.force.insert(out.node_loads.force.end(), {f.x, f.y, f.z});
+      }
+    }
+    if (to_lbm_ && iv.exchange + 1 == iv.exchanges) {
+      out.has_grains = true;
+      fill_grains(out.grains);
+    }
+  }
+
+  participant::Diagnostics report() override {
+    const World& w = sw_->world;
+    const Energies e = energies(w);
+    const OverlapPeak peak = max_overlap_ratio(w);
+    return {step_,
+            {{"grains", static_cast<double>(w.grains().size())},
+             {"kinetic_energy", e.translational + e.rotational},
+             {"elastic_energy", e.elastic},
+             {"potential_energy", e.potential},
+             {"grain_contacts", static_cast<double>(w.grain_contact_count())},
+             {"wall_contacts", static_cast<double>(w.wall_contact_count())},
+             {"barrier_contacts", static_cast<double>(w.node_contact_count())},
+             {"max_overlap_ratio", peak.ratio}}};
+  }
+
+  std::vector<std::string> write_checkpoint(const std::string& dir) override {
+    const Checkpoint cp = save_checkpoint(sw_->world);
+    io::State s;
+    s.integers["grain_id"] = cp.grain_id;
+    s.integers["spring_key"] = cp.spring_key;
+    s.integers["node_id"] = cp.node_id;
+    s.integers["steps"] = {cp.steps, cp.primed ? 1u : 0u};
+    s.reals["grain_scalars"] = cp.grain_scalars;
+    s.reals["grain_vectors"] = cp.grain_vectors;
+    s.reals["spring_zeta"] = cp.spring_zeta;
+    s.reals["node_data"] = cp.node_data;
+    s.reals["time"] = {cp.time, cp.exchange_time};
+    s.attributes["program"] = "dem_solver";
+    io::write_state(dir + "/dem.h5", s);
+    return {"dem.h5"};
+  }
+
+  void read_checkpoint(const std::string& dir, const std::vector<std::string>&) override {
+    io::State s = io::read_state(dir + "/dem.h5");
+    Checkpoint cp;
+    try {
+      cp.grain_id = s.integers.at("grain_id");
+      cp.spring_key = s.integers.at("spring_key");
+      cp.node_id = s.integers.at("node_id");
+      cp.steps = s.integers.at("steps").at(0);
+      cp.primed = s.integers.at("steps").at(1) != 0;
+      cp.grain_scalars = s.reals.at("grain_scalars");
+      cp.grain_vectors = s.reals.at("grain_vectors");
+      cp.spring_zeta = s.reals.at("spring_zeta");
+      cp.node_data = s.reals.at("node_data");
+      cp.time = s.reals.at("time").at(0);
+      cp.exchange_time = s.reals.at("time").at(1);
+      restore_checkpoint(sw_->world, cp);
+    } catch (const std::exception& e) {
+      throw SolverError(std::string("unusable DEM checkpoint: ") + e.what(), dir + "/dem.h5");
+    }
+  }
+
+ private:
+  participant::TimeStep time_step() const {
+    try {
+      auto ts = recommend_time_step(sw_->world, sw_->impact_speed, sw_->time_step_safety,
+                                    with_nodes_);
+      return {ts.dt, ts.limit};
+    } catch (const std::exception& e) {
+      throw SolverError(std::string("no DEM time step: ") + e.what(), "grains");
+    }
+  }
+
+  void fill_grains(data::GrainStates& out) const {
+    const GrainState& g = sw_->world.grains();
+    out.resize(g.size());
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      out.id[i] = g.id[i];
+      out.radius[i] = g.radius[i];
+      out.mass[i] = g.mass[i];
+      const Vec3* vs[3] = {&g.x[i], &g.v[i], &g.w[i]};
+      std::vector<double>* dst[3] = {&out.position, &out.velocity, &out.angular_velocity};
+      for (int k = 0; k < 3; ++k) {
+        (*dst[k])[3 * i] = vs[k]->x;
+        (*dst[k])[3 * i + 1] = vs[k]->y;
+        (*dst[k])[3 * i + 2] = vs[k]->z;
+      }
+    }
+  }
+
+  std::optional<SceneWorld> sw_;
+  participant::TimeStep step_;
+  DivergenceLimits limits_;
+  bool with_nodes_ = false, to_lbm_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<participant::Solver> make_dem_solver() { return std::make_unique<DemSolver>(); }
+
+}  // namespace dfb::dem

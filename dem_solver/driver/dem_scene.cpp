@@ -1,0 +1,124 @@
+#include "dem_solver/driver/dem_scene.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "common/error/error.hpp"
+#include "common/scene/scene.hpp"
+#include "dem_solver/physics/generate.hpp"
+#include "dem_solver/physics/restitution.hpp"
+
+namespace dfb::dem {
+namespace {
+
+Vec3 v3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+Wall make_wall(const scene::Node& w) {
+  const std::string type = w.string("type");
+  if (type == "plane") return Plane{v3(w.vec3("point")), v3(w.vec3("normal"))};
+  if (type == "box") return Box{v3(w.vec3("min")), v3(w.vec3("max")), w.boolean("inside")};
+  return Cylinder{v3(w.vec3("point")), v3(w.vec3("axis")), w.number("radius"),
+                  w.boolean("inside"), w.boolean("cut"), v3(w.vec3("cut_normal"))};
+}
+
+// The viscoelastic damping constant A that gives the scene's restitution coefficient at the
+// impact speed for a reference contact (radius r_ref, mass m_ref, and the effective values of
+// the contact kind); A then depends weakly on size (docs/dem.md, "Restitution").
+double damping_for(const ContactParams& p, double e, double r_eff, double m_eff, double speed) {
+  if (e >= 1.0) return 0.0;
+  ContactLaw law = make_contact_law(p, "grains");
+  return damping_for_restitution(e, law.kappa(r_eff), m_eff, speed);
+}
+
+}  // namespace
+
+SceneWorld build_world(const scene::Node& root, std::mt19937_64& rng) {
+  auto g = root.section("gravity");
+  auto grains = root.section("grains");
+  const double slope = g.number("slope_deg") * M_PI / 180, gm = g.number("magnitude");
+  WorldConfig cfg;
+  cfg.gravity = {gm * std::sin(slope), 0.0, -gm * std::cos(slope)};
+  cfg.integrator = grains.string("integrator") == "verlet" ? Integrator::kVelocityVerlet
+                                                           : Integrator::kGear5;
+  SceneWorld sw{World(cfg), grains.number("impact_speed"), grains.number("time_step_safety"),
+                grains.number("max_overlap_ratio")};
+
+  std::vector<GrainInit> init;
+  const double density = grains.number("density");
+  for (const auto& item : grains.list("list")) {
+    GrainInit gi;
+    gi.id = static_cast<std::uint64_t>(item.integer("id"));
+    gi.x = v3(item.vec3("position"));
+    gi.v = v3(item.vec3("velocity"));
+    gi.w = v3(item.vec3("angular_velocity"));
+    gi.radius = item.number("radius");
+    gi.density = density;
+    init.push_back(gi);
+  }
+  if (grains.has("generate")) {
+    auto gen = grains.section("generate");
+    GenerationSpec spec;
+    spec.region = Box{v3(gen.vec3("region_min")), v3(gen.vec3("region_max")), true};
+    spec.count = static_cast<std::size_t>(gen.integer("count"));
+    spec.solid_volume = gen.number("solid_volume");
+    spec.r_min = gen.number("radius_min");
+    spec.r_max = gen.number("radius_max");
+    spec.density = density;
+    spec.velocity = v3(gen.vec3("velocity"));
+    if (gen.number("dense_fraction") > 0) {
+      spec.dense_region = Box{v3(gen.vec3("dense_min")), v3(gen.vec3("dense_max")), true};
+      spec.dense_fraction = gen.number("dense_fraction");
+    }
+    std::uint64_t next_id = 1;
+    for (const auto& gi : init) next_id = std::max(next_id, gi.id + 1);
+    spec.first_id = next_id;
+    try {
+      auto made = generate_grains(spec, rng, init);
+      init.insert(init.end(), made.begin(), made.end());
+    } catch (const std::exception& e) {
+      throw SceneError(fmt::format("{}: {}", gen.where(), e.what()));
+    }
+  }
+  if (init.empty())
+    throw SceneError(grains.where() + ": no grains (give grains.list or grains.generate)");
+
+  // Contact laws: the same Hertz law for the three kinds, with the paper's viscous tangential
+  // part for grain-grain and grain-wall and the static-friction spring for the barrier nodes.
+  double r_mean = 0, m_mean = 0;
+  for (const auto& gi : init) {
+    r_mean += gi.radius / init.size();
+    m_mean += gi.density * 4.0 / 3.0 * M_PI * gi.radius * gi.radius * gi.radius / init.size();
+  }
+  ContactParams p;
+  p.youngs_modulus = grains.number("young_modulus");
+  p.poisson_ratio = grains.number("poisson_ratio");
+  p.shear_damping = grains.number("shear_damping");
+  p.friction_angle = grains.number("friction_angle_deg") * M_PI / 180;
+  const double e = grains.number("restitution"), v = sw.impact_speed;
+  try {
+    ContactParams gg = p, gw = p, gn = p;
+    gg.damping_a = damping_for(p, e, r_mean / 2, m_mean / 2, v);
+    gw.damping_a = damping_for(p, e, r_mean, m_mean, v);
+    gn.damping_a = gw.damping_a;
+    gn.tangential = TangentialModel::kSpring;
+    gn.spring_stiffness = grains.number("node_spring_stiffness");
+    gn.spring_limit = grains.number("node_spring_limit");
+    sw.world.set_contact_params(Interaction::kGrainGrain, gg);
+    sw.world.set_contact_params(Interaction::kGrainWall, gw);
+    sw.world.set_contact_params(Interaction::kGrainNode, gn);
+    for (const auto& w : root.list("walls")) {
+      try {
+        sw.world.add_wall(make_wall(w));
+      } catch (const std::invalid_argument& err) {
+        throw SceneError(fmt::format("{}: {}", w.where(), err.what()));
+      }
+    }
+    sw.world.add_grains(init);
+  } catch (const std::invalid_argument& err) {
+    throw SceneError(fmt::format("{}: {}", grains.where(), err.what()));
+  }
+  return sw;
+}
+
+}  // namespace dfb::dem

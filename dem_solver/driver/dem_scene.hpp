@@ -1,0 +1,23 @@
+// Builds the DEM world of a scene: gravity (tilted by the slope), contact laws, walls and
+// grains (generated and listed). Scene errors name the file, line and key.
+#pragma once
+
+#include <random>
+
+#include "dem_solver/physics/world.hpp"
+
+namespace dfb::scene {
+class Node;
+}
+
+namespace dfb::dem {
+
+struct SceneWorld {
+  World world;
+  double impact_speed = 0, time_step_safety = 0, max_overlap_ratio = 0;
+};
+
+// `with_nodes`: the barrier is coupled (grain-node contacts take part in the time step).
+SceneWorld build_world(const scene::Node& root, std::mt19937_64& rng);
+
+}  // namespace dfb::dem
