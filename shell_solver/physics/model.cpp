@@ -1,0 +1,257 @@
+#include "shell_solver/physics/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "shell_solver/physics/box_spline.hpp"
+#include "shell_solver/physics/subdivision_basis.hpp"
+
+namespace dfb::shell {
+
+namespace {
+void check_node(const ShellModel& m, int node, const char* what) {
+  if (node < 0 || node >= m.num_nodes()) {
+    throw std::invalid_argument(std::string(what) + ": node " + std::to_string(node) +
+                                " outside [0," + std::to_string(m.num_nodes()) + ")");
+  }
+}
+}  // namespace
+
+ShellModel::ShellModel(Mesh mesh, const ShellMaterial& material)
+    : mesh_(std::move(mesh)), topo_(mesh_), material_(material) {
+  material_.validate();
+  const int n = num_nodes();
+  fixed_.assign(3 * n, 0);
+  fixed_value_.assign(3 * n, 0.0);
+  f_dead_.assign(3 * n, 0.0);
+  f_coupling_.assign(3 * n, 0.0);
+  factor_.assign(num_elements(), 1.0);
+  build_elements();
+  build_mass_and_gather();
+  build_pattern();
+}
+
+void ShellModel::build_elements() {
+  const int ne = num_elements();
+  patch_ptr_.assign(1, 0);
+  table_off_.resize(ne);
+  refs_.resize(static_cast<std::size_t>(kQ) * ne);
+  area_.resize(ne);
+  tables_.assign(kQ * 6 * 12, 0.0);
+  bool have_regular_table = false;
+  std::vector<double> X;
+  for (int e = 0; e < ne; ++e) {
+    ElementBasis eb = element_basis(topo_, e);
+    const int P = static_cast<int>(eb.patch.size());
+    if (eb.regular) {
+      if (!have_regular_table) std::copy(eb.table.begin(), eb.table.end(), tables_.begin());
+      have_regular_table = true;
+      table_off_[e] = 0;
+    } else {
+      table_off_[e] = tables_.size();
+      tables_.insert(tables_.end(), eb.table.begin(), eb.table.end());
+    }
+    patch_nodes_.insert(patch_nodes_.end(), eb.patch.begin(), eb.patch.end());
+    patch_ptr_.push_back(static_cast<int>(patch_nodes_.size()));
+    X.resize(3 * P);
+    for (int a = 0; a < P; ++a) {
+      for (int k = 0; k < 3; ++k) X[3 * a + k] = mesh_.nodes[eb.patch[a]][k];
+    }
+    try {
+      area_[e] = element_reference(P, element_table(e), X.data(), material_, &refs_[kQ * e]);
+    } catch (const std::invalid_argument& ex) {
+      throw std::invalid_argument("element " + std::to_string(e) + ": " + ex.what());
+    }
+  }
+}
+
+void ShellModel::build_mass_and_gather() {
+  const int n = num_nodes(), ne = num_elements();
+  mass_.assign(n, 0.0);
+  const double rho_h = material_.density * material_.thickness;
+  std::vector<std::vector<std::size_t>> slots(n);
+  force_off_.assign(ne + 1, 0);
+  for (int e = 0; e < ne; ++e) {
+    const int P = element_patch_size(e);
+    const int* patch = element_patch(e);
+    const double* tab = element_table(e);
+    const QpReference* ref = element_reference_data(e);
+    force_off_[e + 1] = force_off_[e] + 3 * P;
+    for (int a = 0; a < P; ++a) {
+      double m = 0;
+      for (int q = 0; q < kQ; ++q) m += ref[q].wj * tab[(q * 6 + kN) * P + a];
+      mass_[patch[a]] += rho_h * m;
+      slots[patch[a]].push_back(force_off_[e] + 3 * a);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!(mass_[i] > 0)) {
+      throw std::invalid_argument("shell model: node " + std::to_string(i) +
+                                  " has no positive lumped mass (unused node?)");
+    }
+  }
+  gather_ptr_.assign(1, 0);
+  for (int i = 0; i < n; ++i) {
+    gather_slot_.insert(gather_slot_.end(), slots[i].begin(), slots[i].end());
+    gather_ptr_.push_back(static_cast<int>(gather_slot_.size()));
+  }
+  scratch_.assign(force_off_[ne], 0.0);
+}
+
+void ShellModel::build_pattern() {
+  const int n = num_nodes(), ne = num_elements();
+  std::vector<std::vector<int>> adj(n);
+  for (int e = 0; e < ne; ++e) {
+    const int P = element_patch_size(e);
+    const int* p = element_patch(e);
+    for (int a = 0; a < P; ++a) adj[p[a]].insert(adj[p[a]].end(), p, p + P);
+  }
+  pattern_ptr_.assign(1, 0);
+  for (int i = 0; i < n; ++i) {
+    std::sort(adj[i].begin(), adj[i].end());
+    adj[i].erase(std::unique(adj[i].begin(), adj[i].end()), adj[i].end());
+    pattern_col_.insert(pattern_col_.end(), adj[i].begin(), adj[i].end());
+    pattern_ptr_.push_back(static_cast<int>(pattern_col_.size()));
+  }
+  // greedy colouring: elements sharing a patch node get different colours
+  std::vector<std::vector<int>> node_colours(n);
+  colours_.clear();
+  for (int e = 0; e < ne; ++e) {
+    const int P = element_patch_size(e);
+    const int* p = element_patch(e);
+    int c = 0;
+    for (;; ++c) {
+      bool used = false;
+      for (int a = 0; a < P && !used; ++a) {
+        used = std::find(node_colours[p[a]].begin(), node_colours[p[a]].end(), c) !=
+               node_colours[p[a]].end();
+      }
+      if (!used) break;
+    }
+    if (c == static_cast<int>(colours_.size())) colours_.emplace_back();
+    colours_[c].push_back(e);
+    for (int a = 0; a < P; ++a) node_colours[p[a]].push_back(c);
+  }
+}
+
+void ShellModel::set_stiffness_factor(const std::vector<int>& elements, double factor) {
+  if (!(factor > 0 && factor <= 1e6)) {
+    throw std::invalid_argument("stiffness_factor = " + std::to_string(factor) +
+                                " is outside the allowed range (0, 1e6]");
+  }
+  for (int e : elements) {
+    if (e < 0 || e >= num_elements()) {
+      throw std::invalid_argument("stiffness_factor: element " + std::to_string(e) +
+                                  " outside [0," + std::to_string(num_elements()) + ")");
+    }
+    factor_[e] = factor;
+  }
+}
+
+void ShellModel::fix_dof(int node, int component, double value) {
+  check_node(*this, node, "fix_dof");
+  if (component < 0 || component > 2) {
+    throw std::invalid_argument("fix_dof: component " + std::to_string(component) +
+                                " outside [0,2]");
+  }
+  fixed_[3 * node + component] = 1;
+  fixed_value_[3 * node + component] = value;
+}
+
+void ShellModel::pin_nodes(const std::vector<int>& nodes) {
+  for (int i : nodes) {
+    for (int k = 0; k < 3; ++k) fix_dof(i, k, 0.0);
+  }
+}
+
+void ShellModel::clamp_nodes(const std::vector<int>& nodes) {
+  pin_nodes(nodes);
+  for (int i : nodes) pin_nodes(topo_.node_neighbours(i));
+}
+
+void ShellModel::clear_loads() {
+  std::fill(f_dead_.begin(), f_dead_.end(), 0.0);
+  gravity_ = {0, 0, 0};
+}
+
+void ShellModel::add_nodal_force(int node, const Vec3& force) {
+  check_node(*this, node, "add_nodal_force");
+  for (int k = 0; k < 3; ++k) f_dead_[3 * node + k] += force[k];
+}
+
+void ShellModel::add_pressure(double p, const std::vector<int>& elements) {
+  if (!std::isfinite(p)) throw std::invalid_argument("add_pressure: pressure is not finite");
+  std::vector<int> all;
+  const std::vector<int>* list = &elements;
+  if (elements.empty()) {
+    all.resize(num_elements());
+    for (int e = 0; e < num_elements(); ++e) all[e] = e;
+    list = &all;
+  }
+  std::vector<double> X;
+  for (int e : *list) {
+    const int P = element_patch_size(e);
+    const int* patch = element_patch(e);
+    const double* tab = element_table(e);
+    X.resize(3 * P);
+    for (int a = 0; a < P; ++a) {
+      for (int k = 0; k < 3; ++k) X[3 * a + k] = mesh_.nodes[patch[a]][k];
+    }
+    for (int q = 0; q < kQ; ++q) {
+      double a1[3] = {0, 0, 0}, a2[3] = {0, 0, 0};
+      for (int a = 0; a < P; ++a) {
+        for (int k = 0; k < 3; ++k) {
+          a1[k] += tab[(q * 6 + kNv) * P + a] * X[3 * a + k];
+          a2[k] += tab[(q * 6 + kNw) * P + a] * X[3 * a + k];
+        }
+      }
+      // (a1 x a2) dtheta = nbar jbar dtheta
+      const double c[3] = {a1[1] * a2[2] - a1[2] * a2[1], a1[2] * a2[0] - a1[0] * a2[2],
+                           a1[0] * a2[1] - a1[1] * a2[0]};
+      for (int a = 0; a < P; ++a) {
+        const double w = p * kQuadWeight * tab[(q * 6 + kN) * P + a];
+        for (int k = 0; k < 3; ++k) f_dead_[3 * patch[a] + k] += w * c[k];
+      }
+    }
+  }
+}
+
+void ShellModel::set_gravity(const Vec3& g) {
+  gravity_ = g;
+}
+
+void ShellModel::set_coupling_forces(const std::vector<int>& ids, const std::vector<Vec3>& f) {
+  if (ids.size() != f.size()) {
+    throw std::invalid_argument("set_coupling_forces: " + std::to_string(ids.size()) + " ids but " +
+                                std::to_string(f.size()) + " forces");
+  }
+  std::fill(f_coupling_.begin(), f_coupling_.end(), 0.0);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    check_node(*this, ids[i], "set_coupling_forces");
+    for (int k = 0; k < 3; ++k) f_coupling_[3 * ids[i] + k] += f[i][k];
+  }
+}
+
+void ShellModel::clear_coupling_forces() {
+  std::fill(f_coupling_.begin(), f_coupling_.end(), 0.0);
+}
+
+void ShellModel::external_force(double lf, double* f) const {
+  for (int i = 0; i < num_nodes(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      f[3 * i + k] = lf * (f_dead_[3 * i + k] + mass_[i] * gravity_[k]) + f_coupling_[3 * i + k];
+    }
+  }
+}
+
+void ShellModel::gather_positions(int e, const double* u, double* x) const {
+  const int P = element_patch_size(e);
+  const int* p = element_patch(e);
+  for (int a = 0; a < P; ++a) {
+    for (int k = 0; k < 3; ++k) x[3 * a + k] = mesh_.nodes[p[a]][k] + u[3 * p[a] + k];
+  }
+}
+
+}  // namespace dfb::shell

@@ -1,0 +1,127 @@
+#pragma once
+// A subdivision-shell model: the control mesh, per-element shape functions and reference data,
+// material, constraints and loads; assembles internal force, energies and tangent. Solvers
+// (explicit, implicit, static) take a ShellModel and a ShellState.
+//
+// Not safe for concurrent calls on the same object (a scratch buffer is reused); the element loop
+// inside each call is OpenMP-parallel and bit-identical whatever the thread count.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shell_solver/physics/element.hpp"
+#include "shell_solver/physics/material.hpp"
+#include "shell_solver/physics/mesh.hpp"
+#include "shell_solver/physics/state.hpp"
+#include "shell_solver/physics/topology.hpp"
+
+namespace dfb::shell {
+
+/// Block-sparse (3x3 per node pair) tangent in CSR layout over nodes; values row-major per block.
+struct BlockSparse {
+  std::vector<int> row_ptr;    ///< size num_nodes+1
+  std::vector<int> col;        ///< node column of each block
+  std::vector<double> values;  ///< 9 per block
+};
+
+class ShellModel {
+ public:
+  ShellModel(Mesh mesh, const ShellMaterial& material);
+  ShellModel(const ShellModel&) = delete;  // the topology refers to mesh_
+  ShellModel& operator=(const ShellModel&) = delete;
+
+  const Mesh& mesh() const { return mesh_; }
+  const Topology& topology() const { return topo_; }
+  const ShellMaterial& material() const { return material_; }
+  int num_nodes() const { return mesh_.num_nodes(); }
+  int num_elements() const { return mesh_.num_triangles(); }
+  int num_dofs() const { return 3 * num_nodes(); }
+
+  // ---- material per element ----
+  /// Multiplies E of the given elements by factor, factor in (0, 1e6] (the paper's top rim: 10).
+  void set_stiffness_factor(const std::vector<int>& elements, double factor);
+  double stiffness_factor(int element) const { return factor_[element]; }
+
+  // ---- constraints (Dirichlet on control-node translations) ----
+  void fix_dof(int node, int component, double value = 0.0);
+  /// Pinned support: translations fixed, rotation free.
+  void pin_nodes(const std::vector<int>& nodes);
+  /// Clamped support: the nodes and their one-ring neighbours fixed (fixes the tangent plane).
+  void clamp_nodes(const std::vector<int>& nodes);
+  bool is_fixed(int dof) const { return fixed_[dof] != 0; }
+  double fixed_value(int dof) const { return fixed_value_[dof]; }
+  const std::vector<char>& fixed_mask() const { return fixed_; }
+
+  // ---- loads (dead loads in the reference configuration; scaled by the load factor) ----
+  void clear_loads();
+  void add_nodal_force(int node, const Vec3& force);
+  /// Pressure p [Pa] along the reference normal of the given elements (all if empty),
+  /// consistent nodal forces.
+  void add_pressure(double p, const std::vector<int>& elements = {});
+  /// Body acceleration [m/s^2] acting on the lumped mass.
+  void set_gravity(const Vec3& g);
+  /// Coupling forces (e.g. from the DEM), one per listed node id; replaces the previous set and
+  /// is held until the next call. Not scaled by the load factor.
+  void set_coupling_forces(const std::vector<int>& ids, const std::vector<Vec3>& forces);
+  void clear_coupling_forces();
+  /// f = load_factor * (nodal + pressure + gravity) + coupling; f has num_dofs entries.
+  void external_force(double load_factor, double* f) const;
+
+  /// Row-sum lumped mass per node [kg].
+  const std::vector<double>& lumped_mass() const { return mass_; }
+
+  // ---- physics ----
+  /// Internal force f = dU/du (num_dofs, overwritten) and total elastic energy. per_element, if
+  /// given, receives each element's energy (stiffness factor included).
+  ElementEnergy internal_force(const double* u, double* f,
+                               std::vector<ElementEnergy>* per_element = nullptr) const;
+  ElementEnergy elastic_energy(const double* u) const;
+  /// Elastic energy per unit reference area of each element [J/m^2], stretching and bending.
+  std::vector<ElementEnergy> energy_density(const double* u) const;
+  /// Consistent tangent over all dofs in block-CSR (pattern fixed at construction).
+  void tangent(const double* u, BlockSparse& K, int parts = kBothParts) const;
+  /// Null if fine, else a message naming the node or element and the failed criterion:
+  /// non-finite u/v/a, an element whose area ratio fell below min_area_ratio (collapse), or an
+  /// element whose quadrature-point normals differ by more than 90 degrees (folded/inverted).
+  std::optional<std::string> check_state(const ShellState& s, double min_area_ratio = 1e-3) const;
+
+  // ---- element data (read-only, for tests and benchmarks) ----
+  int element_patch_size(int e) const { return patch_ptr_[e + 1] - patch_ptr_[e]; }
+  const int* element_patch(int e) const { return patch_nodes_.data() + patch_ptr_[e]; }
+  const double* element_table(int e) const { return tables_.data() + table_off_[e]; }
+  const QpReference* element_reference_data(int e) const { return refs_.data() + kQ * e; }
+  double element_area(int e) const { return area_[e]; }
+  bool element_is_regular(int e) const { return table_off_[e] == 0 && element_patch_size(e) == 12; }
+  /// Current positions of the element's patch (3P values) from displacement u.
+  void gather_positions(int e, const double* u, double* x) const;
+
+ private:
+  static constexpr int kQ = 3;
+  void build_elements();
+  void build_mass_and_gather();
+  void build_pattern();
+
+  Mesh mesh_;
+  Topology topo_;
+  ShellMaterial material_;
+  std::vector<int> patch_ptr_, patch_nodes_;
+  std::vector<std::size_t> table_off_;
+  std::vector<double> tables_;  // [0, 216): the shared regular box-spline table
+  std::vector<QpReference> refs_;
+  std::vector<double> area_, factor_, mass_;
+  std::vector<char> fixed_;
+  std::vector<double> fixed_value_;
+  std::vector<double> f_dead_, f_coupling_;
+  Vec3 gravity_{0, 0, 0};
+  // deterministic gather: for node n, slots [gather_ptr_[n], gather_ptr_[n+1]) of gather_slot_
+  // index the per-element force buffer in ascending element order
+  std::vector<int> gather_ptr_;
+  std::vector<std::size_t> gather_slot_, force_off_;
+  // tangent scatter: element colours (no two elements of a colour share a node), block positions
+  std::vector<std::vector<int>> colours_;
+  std::vector<int> pattern_ptr_, pattern_col_;
+  mutable std::vector<double> scratch_;
+};
+
+}  // namespace dfb::shell

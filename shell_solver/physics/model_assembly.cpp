@@ -1,0 +1,175 @@
+// Global assembly of the shell model: per-element results into element-owned buffers (parallel),
+// then a fixed-order gather per node, so results are bit-identical for any thread count.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "shell_solver/physics/model.hpp"
+
+namespace dfb::shell {
+
+namespace {
+constexpr int kMaxPatch = 64;  // patch sizes are ~12-20; guarded below
+}
+
+ElementEnergy ShellModel::internal_force(const double* u, double* f,
+                                         std::vector<ElementEnergy>* per_element) const {
+  const int ne = num_elements();
+  std::vector<ElementEnergy> local;
+  std::vector<ElementEnergy>& energies = per_element ? *per_element : local;
+  energies.assign(ne, {});
+  double* buf = scratch_.data();
+#pragma omp parallel
+  {
+    std::vector<double> x(3 * kMaxPatch);
+#pragma omp for schedule(static)
+    for (int e = 0; e < ne; ++e) {
+      const int P = element_patch_size(e);
+      if (3 * P > static_cast<int>(x.size())) x.resize(3 * P);
+      gather_positions(e, u, x.data());
+      double* fe = buf + force_off_[e];
+      ElementEnergy en =
+          element_force(P, element_table(e), element_reference_data(e), x.data(), fe);
+      const double s = factor_[e];
+      if (s != 1.0) {
+        for (int i = 0; i < 3 * P; ++i) fe[i] *= s;
+        en.membrane *= s;
+        en.bending *= s;
+      }
+      energies[e] = en;
+    }
+    const int n = num_nodes();
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      double s0 = 0, s1 = 0, s2 = 0;
+      for (int k = gather_ptr_[i]; k < gather_ptr_[i + 1]; ++k) {
+        const double* fe = buf + gather_slot_[k];
+        s0 += fe[0];
+        s1 += fe[1];
+        s2 += fe[2];
+      }
+      f[3 * i] = s0;
+      f[3 * i + 1] = s1;
+      f[3 * i + 2] = s2;
+    }
+  }
+  ElementEnergy total;
+  for (const ElementEnergy& en : energies) {
+    total.membrane += en.membrane;
+    total.bending += en.bending;
+  }
+  return total;
+}
+
+ElementEnergy ShellModel::elastic_energy(const double* u) const {
+  const int ne = num_elements();
+  std::vector<ElementEnergy> en(ne);
+#pragma omp parallel
+  {
+    std::vector<double> x(3 * kMaxPatch);
+#pragma omp for schedule(static)
+    for (int e = 0; e < ne; ++e) {
+      const int P = element_patch_size(e);
+      if (3 * P > static_cast<int>(x.size())) x.resize(3 * P);
+      gather_positions(e, u, x.data());
+      en[e] = element_force(P, element_table(e), element_reference_data(e), x.data(), nullptr);
+      en[e].membrane *= factor_[e];
+      en[e].bending *= factor_[e];
+    }
+  }
+  ElementEnergy total;
+  for (const ElementEnergy& x : en) {
+    total.membrane += x.membrane;
+    total.bending += x.bending;
+  }
+  return total;
+}
+
+std::vector<ElementEnergy> ShellModel::energy_density(const double* u) const {
+  std::vector<double> f(num_dofs());
+  std::vector<ElementEnergy> en;
+  internal_force(u, f.data(), &en);
+  for (int e = 0; e < num_elements(); ++e) {
+    en[e].membrane /= area_[e];
+    en[e].bending /= area_[e];
+  }
+  return en;
+}
+
+void ShellModel::tangent(const double* u, BlockSparse& K, int parts) const {
+  K.row_ptr = pattern_ptr_;
+  K.col = pattern_col_;
+  K.values.assign(9 * pattern_col_.size(), 0.0);
+  for (const std::vector<int>& colour : colours_) {
+    const int nc = static_cast<int>(colour.size());
+#pragma omp parallel
+    {
+      std::vector<double> x, Ke;
+#pragma omp for schedule(static)
+      for (int c = 0; c < nc; ++c) {
+        const int e = colour[c];
+        const int P = element_patch_size(e);
+        const int* p = element_patch(e);
+        x.resize(3 * P);
+        Ke.resize(9 * P * P);
+        gather_positions(e, u, x.data());
+        element_tangent(P, element_table(e), element_reference_data(e), x.data(), Ke.data(), parts);
+        const double s = factor_[e];
+        const int n3 = 3 * P;
+        for (int a = 0; a < P; ++a) {
+          const int row = p[a];
+          const int* cb = pattern_col_.data() + pattern_ptr_[row];
+          const int* ce = pattern_col_.data() + pattern_ptr_[row + 1];
+          for (int b = 0; b < P; ++b) {
+            const int pos = static_cast<int>(std::lower_bound(cb, ce, p[b]) - pattern_col_.data());
+            double* blk = K.values.data() + 9 * static_cast<std::size_t>(pos);
+            for (int i = 0; i < 3; ++i) {
+              for (int j = 0; j < 3; ++j) blk[3 * i + j] += s * Ke[(3 * a + i) * n3 + 3 * b + j];
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+std::optional<std::string> ShellModel::check_state(const ShellState& s,
+                                                   double min_area_ratio) const {
+  const int n = num_nodes();
+  for (int i = 0; i < 3 * n; ++i) {
+    const char* what = !std::isfinite(s.u[i])   ? "displacement"
+                       : !std::isfinite(s.v[i]) ? "velocity"
+                       : !std::isfinite(s.a[i]) ? "acceleration"
+                                                : nullptr;
+    if (what) {
+      return "node " + std::to_string(i / 3) + ": non-finite " + what + " component " +
+             std::to_string(i % 3) + " at step " + std::to_string(s.step) +
+             " (t=" + std::to_string(s.time) +
+             " s); the time step is probably above the stable limit";
+    }
+  }
+  std::vector<double> x(3 * kMaxPatch);
+  for (int e = 0; e < num_elements(); ++e) {
+    const int P = element_patch_size(e);
+    if (3 * P > static_cast<int>(x.size())) x.resize(3 * P);
+    gather_positions(e, s.u.data(), x.data());
+    const ElementQuality qu =
+        element_quality(P, element_table(e), element_reference_data(e), x.data());
+    if (!(qu.min_area_ratio >= min_area_ratio)) {
+      return "element " + std::to_string(e) + ": deformed/reference area ratio " +
+             std::to_string(qu.min_area_ratio) + " below the limit " +
+             std::to_string(min_area_ratio) + " (collapse) at step " + std::to_string(s.step);
+    }
+    if (!(qu.min_normal_cosine > 0)) {
+      return "element " + std::to_string(e) +
+             ": surface normals at its quadrature points "
+             "differ by more than 90 degrees (cosine " +
+             std::to_string(qu.min_normal_cosine) + "; element folded/inverted) at step " +
+             std::to_string(s.step);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace dfb::shell
