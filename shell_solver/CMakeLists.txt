@@ -12,11 +12,11 @@ add_library(dfb_shell_physics STATIC
   physics/element_reference.cpp
   physics/model.cpp
   physics/model_assembly.cpp
-#  physics/explicit_solver.cpp
-#  physics/time_step.cpp
-#  physics/sparse_system.cpp
-#  physics/implicit_solver.cpp
-#  physics/static_solver.cpp
-)
+  physics/explicit_solver.cpp
+  physics/time_step.cpp
+  physics/sparse_system.cpp
+  physics/implicit_solver.cpp
+  physics/static_solver.cpp
+  physics/observables.cpp)
 target_include_directories(dfb_shell_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dfb_shell_physics PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen dfb_warnings)

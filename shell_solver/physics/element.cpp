@@ -18,6 +18,11 @@ template <class T>
 inline T dot3(const T* a, const T* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
+// reference (double) vector times a T vector
+template <class T>
+inline T dotm(const double* a, const T* b) {
+  return b[0] * a[0] + b[1] * a[1] + b[2] * a[2];
+}
 template <class T>
 inline void cross3(const T* a, const T* b, T* c) {
   c[0] = a[1] * b[2] - a[2] * b[1];
@@ -52,7 +57,7 @@ inline void surface_derivs(int Pr, const double* Nt, const T* x, T g[5][3]) {
 }
 
 template <class T, int kP>
-void kernel(int Pr, const double* table, const QpReference* ref, const T* x, T* f, T& em, T& eb,
+void kernel(int Pr, const double* table, const QpReference* ref, const T* u, T* f, T& em, T& eb,
             int parts) {
   using std::sqrt;
   const int P = kP > 0 ? kP : Pr;
@@ -64,12 +69,17 @@ void kernel(int Pr, const double* table, const QpReference* ref, const T* x, T* 
   for (int q = 0; q < kNumQuad; ++q) {
     const double* Nt = table + q * 6 * P;
     const QpReference& r = ref[q];
-    T g[5][3];
-    surface_derivs<T, kP>(P, Nt, x, g);
+    T du[5][3], g[5][3];
+    surface_derivs<T, kP>(P, Nt, u, du);
+    for (int i = 0; i < 5; ++i) {
+      for (int k = 0; k < 3; ++k) g[i][k] = du[i][k] + r.g0[i][k];
+    }
     const T* a1 = g[0];
     const T* a2 = g[1];
-    T alpha[3] = {0.5 * (dot3(a1, a1) - r.abar[0]), 0.5 * (dot3(a2, a2) - r.abar[1]),
-                  dot3(a1, a2) - r.abar[2]};
+    // alpha from displacement gradients: no cancellation for small strains
+    T alpha[3] = {dotm(r.g0[0], du[0]) + 0.5 * dot3(du[0], du[0]),
+                  dotm(r.g0[1], du[1]) + 0.5 * dot3(du[1], du[1]),
+                  dotm(r.g0[0], du[1]) + dotm(r.g0[1], du[0]) + dot3(du[0], du[1])};
     T n[3];
     symv(r.dm, alpha, n);
     T m[3] = {0, 0, 0};
@@ -131,12 +141,12 @@ void kernel(int Pr, const double* table, const QpReference* ref, const T* x, T* 
 }
 
 template <class T>
-void dispatch(int P, const double* table, const QpReference* ref, const T* x, T* f, T& em, T& eb,
+void dispatch(int P, const double* table, const QpReference* ref, const T* u, T* f, T& em, T& eb,
               int parts) {
   if (P == 12) {
-    kernel<T, 12>(P, table, ref, x, f, em, eb, parts);
+    kernel<T, 12>(P, table, ref, u, f, em, eb, parts);
   } else {
-    kernel<T, 0>(P, table, ref, x, f, em, eb, parts);
+    kernel<T, 0>(P, table, ref, u, f, em, eb, parts);
   }
 }
 
@@ -191,6 +201,9 @@ double element_reference(int P, const double* table, const double* X, const Shel
       r.dm[k] = h * d[k];
       r.db[k] = h * h * h / 12.0 * d[k];
     }
+    for (int i = 0; i < 5; ++i) {
+      for (int k = 0; k < 3; ++k) r.g0[i][k] = g[i][k];
+    }
     r.jbar = j;
     r.wj = kQuadWeight * j;
     area += r.wj;
@@ -198,20 +211,20 @@ double element_reference(int P, const double* table, const double* X, const Shel
   return area;
 }
 
-ElementEnergy element_force(int P, const double* table, const QpReference* ref, const double* x,
+ElementEnergy element_force(int P, const double* table, const QpReference* ref, const double* u,
                             double* f, int parts) {
   double em = 0, eb = 0;
-  dispatch<double>(P, table, ref, x, f, em, eb, parts);
+  dispatch<double>(P, table, ref, u, f, em, eb, parts);
   return {em, eb};
 }
 
-void element_tangent(int P, const double* table, const QpReference* ref, const double* x, double* K,
+void element_tangent(int P, const double* table, const QpReference* ref, const double* u, double* K,
                      int parts) {
   constexpr int L = 4;
   using D = Dual<L>;
   const int n = 3 * P;
   std::vector<D> xd(n), fd(n);
-  for (int i = 0; i < n; ++i) xd[i] = D(x[i]);
+  for (int i = 0; i < n; ++i) xd[i] = D(u[i]);
   for (int c0 = 0; c0 < n; c0 += L) {
     for (int i = 0; i < n; ++i) {
       for (int l = 0; l < L; ++l) xd[i].d[l] = (i == c0 + l) ? 1.0 : 0.0;
@@ -231,12 +244,15 @@ void element_tangent(int P, const double* table, const QpReference* ref, const d
 }
 
 ElementQuality element_quality(int P, const double* table, const QpReference* ref,
-                               const double* x) {
+                               const double* u) {
   ElementQuality out{INFINITY, 1.0};
   double n[kNumQuad][3];
   for (int q = 0; q < kNumQuad; ++q) {
     double g[5][3];
-    surface_derivs<double, 0>(P, table + q * 6 * P, x, g);
+    surface_derivs<double, 0>(P, table + q * 6 * P, u, g);
+    for (int i = 0; i < 2; ++i) {
+      for (int k = 0; k < 3; ++k) g[i][k] += ref[q].g0[i][k];
+    }
     cross3(g[0], g[1], n[q]);
     const double j = std::sqrt(dot3(n[q], n[q]));
     const double r = j / ref[q].jbar;

@@ -246,11 +246,11 @@ void ShellModel::external_force(double lf, double* f) const {
   }
 }
 
-void ShellModel::gather_positions(int e, const double* u, double* x) const {
+void ShellModel::gather_displacements(int e, const double* u, double* ue) const {
   const int P = element_patch_size(e);
   const int* p = element_patch(e);
   for (int a = 0; a < P; ++a) {
-    for (int k = 0; k < 3; ++k) x[3 * a + k] = mesh_.nodes[p[a]][k] + u[3 * p[a] + k];
+    for (int k = 0; k < 3; ++k) ue[3 * a + k] = u[3 * p[a] + k];
   }
 }
 

@@ -93,8 +93,8 @@ class ShellModel {
   const QpReference* element_reference_data(int e) const { return refs_.data() + kQ * e; }
   double element_area(int e) const { return area_[e]; }
   bool element_is_regular(int e) const { return table_off_[e] == 0 && element_patch_size(e) == 12; }
-  /// Current positions of the element's patch (3P values) from displacement u.
-  void gather_positions(int e, const double* u, double* x) const;
+  /// The element's patch displacements (3P values) from the global displacement u.
+  void gather_displacements(int e, const double* u, double* ue) const;
 
  private:
   static constexpr int kQ = 3;

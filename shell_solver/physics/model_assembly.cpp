@@ -27,7 +27,7 @@ ElementEnergy ShellModel::internal_force(const double* u, double* f,
     for (int e = 0; e < ne; ++e) {
       const int P = element_patch_size(e);
       if (3 * P > static_cast<int>(x.size())) x.resize(3 * P);
-      gather_positions(e, u, x.data());
+      gather_displacements(e, u, x.data());
       double* fe = buf + force_off_[e];
       ElementEnergy en =
           element_force(P, element_table(e), element_reference_data(e), x.data(), fe);
@@ -72,7 +72,7 @@ ElementEnergy ShellModel::elastic_energy(const double* u) const {
     for (int e = 0; e < ne; ++e) {
       const int P = element_patch_size(e);
       if (3 * P > static_cast<int>(x.size())) x.resize(3 * P);
-      gather_positions(e, u, x.data());
+      gather_displacements(e, u, x.data());
       en[e] = element_force(P, element_table(e), element_reference_data(e), x.data(), nullptr);
       en[e].membrane *= factor_[e];
       en[e].bending *= factor_[e];
@@ -113,7 +113,7 @@ void ShellModel::tangent(const double* u, BlockSparse& K, int parts) const {
         const int* p = element_patch(e);
         x.resize(3 * P);
         Ke.resize(9 * P * P);
-        gather_positions(e, u, x.data());
+        gather_displacements(e, u, x.data());
         element_tangent(P, element_table(e), element_reference_data(e), x.data(), Ke.data(), parts);
         const double s = factor_[e];
         const int n3 = 3 * P;
@@ -153,7 +153,7 @@ std::optional<std::string> ShellModel::check_state(const ShellState& s,
   for (int e = 0; e < num_elements(); ++e) {
     const int P = element_patch_size(e);
     if (3 * P > static_cast<int>(x.size())) x.resize(3 * P);
-    gather_positions(e, s.u.data(), x.data());
+    gather_displacements(e, s.u.data(), x.data());
     const ElementQuality qu =
         element_quality(P, element_table(e), element_reference_data(e), x.data());
     if (!(qu.min_area_ratio >= min_area_ratio)) {

@@ -14,7 +14,12 @@ namespace {
 
 struct Patch {
   ElementBasis eb;
-  std::vector<double> X, x;
+  std::vector<double> X, u;
+  std::vector<double> x() const {
+    std::vector<double> r(X.size());
+    for (std::size_t i = 0; i < X.size(); ++i) r[i] = X[i] + u[i];
+    return r;
+  }
   std::vector<QpReference> ref = std::vector<QpReference>(kNumQuad);
   int P() const { return static_cast<int>(eb.patch.size()); }
 };
@@ -30,7 +35,7 @@ Patch make_patch(const Mesh& m, int tri, double amp) {
   for (int a : p.eb.patch) {
     for (int k = 0; k < 3; ++k) {
       p.X.push_back(m.nodes[a][k]);
-      p.x.push_back(m.nodes[a][k] + amp * rng.next());
+      p.u.push_back(amp * rng.next());
     }
   }
   element_reference(p.P(), p.eb.table.data(), p.X.data(), kMat, p.ref.data());
@@ -60,9 +65,9 @@ double total(const ElementEnergy& e) {
 TEST(Element, EnergyMatchesReferenceTwin) {
   for (const Patch& p : patches()) {
     const ElementEnergy fast =
-        element_force(p.P(), p.eb.table.data(), p.ref.data(), p.x.data(), nullptr);
+        element_force(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), nullptr);
     const ElementEnergy slow =
-        element_energy_reference(p.P(), p.eb.table.data(), p.X.data(), p.x.data(), kMat);
+        element_energy_reference(p.P(), p.eb.table.data(), p.X.data(), p.x().data(), kMat);
     EXPECT_NEAR(fast.membrane, slow.membrane, 1e-11 * std::abs(slow.membrane));
     EXPECT_NEAR(fast.bending, slow.bending, 1e-10 * std::abs(slow.bending));
     EXPECT_GT(slow.bending, 0);
@@ -75,19 +80,19 @@ TEST(Element, ForceIsGradientOfEnergy) {
   for (Patch p : patches()) {
     const int n = 3 * p.P();
     std::vector<double> f(n);
-    element_force(p.P(), p.eb.table.data(), p.ref.data(), p.x.data(), f.data());
+    element_force(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), f.data());
     double fmax = 0;
     for (double v : f) fmax = std::max(fmax, std::abs(v));
     const double h = 1e-6;
     for (int i = 0; i < n; ++i) {
-      const double x0 = p.x[i];
-      p.x[i] = x0 + h;
+      const double x0 = p.u[i];
+      p.u[i] = x0 + h;
       const double ep =
-          total(element_energy_reference(p.P(), p.eb.table.data(), p.X.data(), p.x.data(), kMat));
-      p.x[i] = x0 - h;
+          total(element_energy_reference(p.P(), p.eb.table.data(), p.X.data(), p.x().data(), kMat));
+      p.u[i] = x0 - h;
       const double em =
-          total(element_energy_reference(p.P(), p.eb.table.data(), p.X.data(), p.x.data(), kMat));
-      p.x[i] = x0;
+          total(element_energy_reference(p.P(), p.eb.table.data(), p.X.data(), p.x().data(), kMat));
+      p.u[i] = x0;
       EXPECT_NEAR(f[i], (ep - em) / (2 * h), 1e-6 * fmax) << "dof " << i;
     }
   }
@@ -97,17 +102,17 @@ TEST(Element, TangentIsJacobianOfForce) {
   for (Patch p : patches()) {
     const int n = 3 * p.P();
     std::vector<double> K(n * n), fp(n), fm(n);
-    element_tangent(p.P(), p.eb.table.data(), p.ref.data(), p.x.data(), K.data());
+    element_tangent(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), K.data());
     double kmax = 0;
     for (double v : K) kmax = std::max(kmax, std::abs(v));
     const double h = 1e-7;
     for (int j = 0; j < n; ++j) {
-      const double x0 = p.x[j];
-      p.x[j] = x0 + h;
-      element_force(p.P(), p.eb.table.data(), p.ref.data(), p.x.data(), fp.data());
-      p.x[j] = x0 - h;
-      element_force(p.P(), p.eb.table.data(), p.ref.data(), p.x.data(), fm.data());
-      p.x[j] = x0;
+      const double x0 = p.u[j];
+      p.u[j] = x0 + h;
+      element_force(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), fp.data());
+      p.u[j] = x0 - h;
+      element_force(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), fm.data());
+      p.u[j] = x0;
       for (int i = 0; i < n; ++i) {
         EXPECT_NEAR(K[i * n + j], (fp[i] - fm[i]) / (2 * h), 1e-6 * kmax) << i << "," << j;
       }
@@ -121,13 +126,13 @@ TEST(Element, RigidMotionGivesZeroEnergyAndForce) {
     const double c = std::cos(0.7), s = std::sin(0.7);
     for (int a = 0; a < p.P(); ++a) {
       const double* X = &p.X[3 * a];
-      p.x[3 * a] = c * X[0] - s * X[1] + 0.3;
-      p.x[3 * a + 1] = s * X[0] + c * X[1] - 1.0;
-      p.x[3 * a + 2] = X[2] + 2.0;
+      p.u[3 * a] = c * X[0] - s * X[1] + 0.3 - X[0];
+      p.u[3 * a + 1] = s * X[0] + c * X[1] - 1.0 - X[1];
+      p.u[3 * a + 2] = 2.0;
     }
     std::vector<double> f(3 * p.P());
     const ElementEnergy e =
-        element_force(p.P(), p.eb.table.data(), p.ref.data(), p.x.data(), f.data());
+        element_force(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), f.data());
     // energy scale of a unit strain: E h area ~ 2e7 J; rounding ~1e-16 relative in strain^2
     EXPECT_NEAR(e.membrane, 0.0, 1e-12);
     EXPECT_NEAR(e.bending, 0.0, 1e-12);
@@ -144,8 +149,8 @@ TEST(Element, UniformStretchGivesExactMembraneEnergy) {
     Patch p = make_patch(m, tri, 0.0);
     const double ex = 0.01, ey = -0.004;
     for (int a = 0; a < p.P(); ++a) {
-      p.x[3 * a] = (1 + ex) * p.X[3 * a];
-      p.x[3 * a + 1] = (1 + ey) * p.X[3 * a + 1];
+      p.u[3 * a] = ex * p.X[3 * a];
+      p.u[3 * a + 1] = ey * p.X[3 * a + 1];
     }
     double area = 0;
     for (const QpReference& r : p.ref) area += r.wj;
@@ -153,7 +158,7 @@ TEST(Element, UniformStretchGivesExactMembraneEnergy) {
     const double expect = area * 0.5 * kMat.thickness * kMat.youngs_modulus / (1 - nu * nu) *
                           (Exx * Exx + Eyy * Eyy + 2 * nu * Exx * Eyy);
     const ElementEnergy e =
-        element_force(p.P(), p.eb.table.data(), p.ref.data(), p.x.data(), nullptr);
+        element_force(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), nullptr);
     EXPECT_NEAR(e.membrane, expect, 1e-12 * expect) << "triangle " << tri;
     EXPECT_NEAR(e.bending, 0.0, 1e-20);
   }

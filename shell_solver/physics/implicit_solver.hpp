@@ -1,0 +1,68 @@
+#pragma once
+// Implicit Newmark average-acceleration (beta = 1/4, gamma = 1/2) time integration with Newton
+// iterations on the consistent tangent and a sparse direct solver; optional Rayleigh damping
+// C = alpha M + beta K (K the current tangent). Also the static solver with load stepping.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shell_solver/physics/model.hpp"
+#include "shell_solver/physics/sparse_system.hpp"
+
+namespace dfb::shell {
+
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0;  ///< final free-dof residual norm relative to the force scale
+  std::string message;  ///< why it failed, empty if converged
+};
+
+struct ImplicitParams {
+  double dt = 0;                 ///< [s], > 0
+  double mass_damping = 0;       ///< Rayleigh alpha [1/s], >= 0
+  double stiffness_damping = 0;  ///< Rayleigh beta [s], >= 0
+  double tolerance = 1e-9;       ///< relative residual, in (0, 1)
+  int max_iterations = 25;       ///< >= 1
+  void validate() const;
+};
+
+class ImplicitSolver {
+ public:
+  ImplicitSolver(const ShellModel& model, const ImplicitParams& params);
+  ~ImplicitSolver();
+  /// Sets s.a from the equation of motion at s.u, s.v (call once before the first step).
+  void initialize(ShellState& s) const;
+  /// One step; on failure the state is left unchanged and the report says why.
+  NewtonReport step(ShellState& s);
+
+ private:
+  const ShellModel& model_;
+  ImplicitParams p_;
+  SparseSystem sys_;
+  BlockSparse K_;
+};
+
+struct StaticParams {
+  int load_steps = 1;       ///< equal load increments to load factor 1, >= 1
+  double tolerance = 1e-9;  ///< relative residual, in (0, 1)
+  int max_iterations = 30;  ///< Newton iterations per increment, >= 1
+  void validate() const;
+};
+
+struct StaticReport {
+  bool converged = false;
+  std::vector<int> iterations;  ///< Newton iterations of each load step done
+  double residual = 0;
+  std::string message;
+};
+
+/// Static equilibrium f_int(u) = lambda f_ext with fixed dofs at lambda * value, lambda stepped
+/// to 1. s.u is the start and the result; s.v and s.a are zeroed.
+StaticReport solve_static(const ShellModel& model, ShellState& s, const StaticParams& params);
+
+/// Residual norm over the free dofs.
+double free_norm(const ShellModel& model, const std::vector<double>& r);
+
+}  // namespace dfb::shell

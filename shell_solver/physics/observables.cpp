@@ -1,0 +1,100 @@
+#include "shell_solver/physics/observables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace dfb::shell {
+
+ContactNodes contact_nodes(const ShellModel& model, const ShellState& s,
+                           const std::vector<int>& subset) {
+  const Mesh& mesh = model.mesh();
+  const int n = model.num_nodes();
+  std::vector<Vec3> nrm(n, Vec3{0, 0, 0});
+  auto pos = [&](int i, int k) { return mesh.nodes[i][k] + s.u[3 * i + k]; };
+  for (const Tri& t : mesh.triangles) {
+    double e1[3], e2[3];
+    for (int k = 0; k < 3; ++k) {
+      e1[k] = pos(t[1], k) - pos(t[0], k);
+      e2[k] = pos(t[2], k) - pos(t[0], k);
+    }
+    const double c[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                         e1[0] * e2[1] - e1[1] * e2[0]};
+    for (int v : t) {
+      for (int k = 0; k < 3; ++k) nrm[v][k] += c[k];
+    }
+  }
+  ContactNodes out;
+  if (subset.empty()) {
+    out.ids.resize(n);
+    for (int i = 0; i < n; ++i) out.ids[i] = i;
+  } else {
+    out.ids = subset;
+  }
+  for (int i : out.ids) {
+    const Vec3& q = nrm.at(i);
+    const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    out.position.push_back({pos(i, 0), pos(i, 1), pos(i, 2)});
+    out.velocity.push_back({s.v[3 * i], s.v[3 * i + 1], s.v[3 * i + 2]});
+    out.normal.push_back({q[0] / l, q[1] / l, q[2] / l});
+  }
+  return out;
+}
+
+std::vector<double> support_reactions(const ShellModel& model, const ShellState& s) {
+  const int nd = model.num_dofs();
+  std::vector<double> fi(nd), fe(nd), r(nd, 0.0);
+  model.internal_force(s.u.data(), fi.data());
+  model.external_force(1.0, fe.data());
+  for (int i = 0; i < nd; ++i) {
+    if (model.is_fixed(i)) r[i] = fi[i] + model.lumped_mass()[i / 3] * s.a[i] - fe[i];
+  }
+  return r;
+}
+
+Vec3 limit_displacement_at_node(const ShellModel& model, const double* u, int node) {
+  const Topology& topo = model.topology();
+  Vec3 r{u[3 * node], u[3 * node + 1], u[3 * node + 2]};
+  if (topo.is_corner_node(node)) return r;
+  std::vector<int> nb;
+  double self = 0, w = 0;
+  if (topo.is_boundary_node(node)) {
+    for (int j : topo.node_neighbours(node)) {
+      if (topo.edge_triangle_count(node, j) == 1) nb.push_back(j);
+    }
+    self = 2.0 / 3.0;
+    w = 1.0 / 6.0;
+  } else {
+    nb = topo.node_neighbours(node);
+    const int n = static_cast<int>(nb.size());
+    const double c = 0.375 + 0.25 * std::cos(2.0 * std::numbers::pi / n);
+    const double beta = (0.625 - c * c) / n;
+    const double chi = 1.0 / (3.0 / (8.0 * beta) + n);
+    self = 1.0 - n * chi;
+    w = chi;
+  }
+  for (int k = 0; k < 3; ++k) {
+    r[k] *= self;
+    for (int j : nb) r[k] += w * u[3 * j + k];
+  }
+  return r;
+}
+
+EnergySummary energy_summary(const ShellModel& model, const ShellState& s) {
+  EnergySummary e;
+  const ElementEnergy el = model.elastic_energy(s.u.data());
+  e.membrane = el.membrane;
+  e.bending = el.bending;
+  const auto& m = model.lumped_mass();
+  for (int i = 0; i < model.num_nodes(); ++i) {
+    double u2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      e.kinetic += 0.5 * m[i] * s.v[3 * i + k] * s.v[3 * i + k];
+      u2 += s.u[3 * i + k] * s.u[3 * i + k];
+    }
+    e.max_displacement = std::max(e.max_displacement, std::sqrt(u2));
+  }
+  return e;
+}
+
+}  // namespace dfb::shell
