@@ -48,6 +48,9 @@ struct StaticParams {
   int load_steps = 1;       ///< equal load increments to load factor 1, >= 1
   double tolerance = 1e-9;  ///< relative residual, in (0, 1)
   int max_iterations = 30;  ///< Newton iterations per increment, >= 1
+  /// Geometrically linear analysis: one solve with the tangent at the start state
+  /// (K(u0) du = f_ext - f_int(u0)), as the linear benchmarks (Scordelis-Lo) assume.
+  bool linear = false;
   void validate() const;
 };
 

@@ -44,7 +44,7 @@ StaticReport solve_static(const ShellModel& model, ShellState& s, const StaticPa
       }
       rep.residual = free_norm(model, r) / std::max(scale, 1e-300);
       if (!std::isfinite(rep.residual)) break;
-      if (rep.residual <= p.tolerance || scale == 0) {
+      if (rep.residual <= p.tolerance || scale == 0 || (p.linear && it == 1)) {
         ok = true;
         break;
       }
