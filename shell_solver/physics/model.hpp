@@ -86,6 +86,10 @@ class ShellModel {
   /// element whose quadrature-point normals differ by more than 90 degrees (folded/inverted).
   std::optional<std::string> check_state(const ShellState& s, double min_area_ratio = 1e-3) const;
 
+  /// Element loops run OpenMP-parallel only for at least this many elements (default 4096):
+  /// below, a parallel region costs more than it saves. Results are identical either way.
+  void set_min_parallel_elements(int n) { min_parallel_ = n < 1 ? 1 : n; }
+
   // ---- element data (read-only, for tests and benchmarks) ----
   int element_patch_size(int e) const { return patch_ptr_[e + 1] - patch_ptr_[e]; }
   const int* element_patch(int e) const { return patch_nodes_.data() + patch_ptr_[e]; }
@@ -121,6 +125,7 @@ class ShellModel {
   // tangent scatter: element colours (no two elements of a colour share a node), block positions
   std::vector<std::vector<int>> colours_;
   std::vector<int> pattern_ptr_, pattern_col_;
+  int min_parallel_ = 4096;
   mutable std::vector<double> scratch_;
 };
 

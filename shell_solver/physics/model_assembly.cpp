@@ -11,7 +11,7 @@ namespace dfb::shell {
 
 namespace {
 constexpr int kMaxPatch = 64;  // patch sizes are ~12-20; guarded below
-}
+}  // namespace
 
 ElementEnergy ShellModel::internal_force(const double* u, double* f,
                                          std::vector<ElementEnergy>* per_element) const {
@@ -20,7 +20,7 @@ ElementEnergy ShellModel::internal_force(const double* u, double* f,
   std::vector<ElementEnergy>& energies = per_element ? *per_element : local;
   energies.assign(ne, {});
   double* buf = scratch_.data();
-#pragma omp parallel
+#pragma omp parallel if (ne >= min_parallel_)
   {
     std::vector<double> x(3 * kMaxPatch);
 #pragma omp for schedule(static)
@@ -65,7 +65,7 @@ ElementEnergy ShellModel::internal_force(const double* u, double* f,
 ElementEnergy ShellModel::elastic_energy(const double* u) const {
   const int ne = num_elements();
   std::vector<ElementEnergy> en(ne);
-#pragma omp parallel
+#pragma omp parallel if (ne >= min_parallel_)
   {
     std::vector<double> x(3 * kMaxPatch);
 #pragma omp for schedule(static)
@@ -103,7 +103,7 @@ void ShellModel::tangent(const double* u, BlockSparse& K, int parts) const {
   K.values.assign(9 * pattern_col_.size(), 0.0);
   for (const std::vector<int>& colour : colours_) {
     const int nc = static_cast<int>(colour.size());
-#pragma omp parallel
+#pragma omp parallel if (nc >= min_parallel_ / 8)
     {
       std::vector<double> x, Ke;
 #pragma omp for schedule(static)

@@ -10,7 +10,7 @@ namespace dfb::shell {
 void block_matvec_free(const ShellModel& model, const BlockSparse& K, const double* x, double* y) {
   const int n = model.num_nodes();
   const auto& fixed = model.fixed_mask();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= 4096)
   for (int i = 0; i < n; ++i) {
     double s[3] = {0, 0, 0};
     for (int b = K.row_ptr[i]; b < K.row_ptr[i + 1]; ++b) {

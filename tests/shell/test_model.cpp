@@ -41,6 +41,7 @@ TEST(Model, RigidMotionGivesZeroGlobalForce) {
 TEST(Model, AssemblyBitIdenticalForAnyThreadCount) {
   Mesh mesh = make_half_disc(4.0, 0.4);
   ShellModel model(std::move(mesh), kMat);
+  model.set_min_parallel_elements(1);  // force the parallel path on this small mesh
   testing::Lcg rng;
   std::vector<double> u(model.num_dofs());
   for (double& x : u) x = 0.01 * rng.next();

@@ -1,0 +1,142 @@
+// Google Benchmark of the shell kernels. Meshes: regular rectangles of 2 n^2 triangles,
+// n = 22 (~1e3), 71 (~1e4), 224 (~1e5). Threads: Args second value (OpenMP threads).
+//   bench_shell --benchmark_filter=Element     element evaluations / s (force + energy)
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "shell_solver/physics/explicit_solver.hpp"
+#include "shell_solver/physics/implicit_solver.hpp"
+#include "shell_solver/physics/sparse_system.hpp"
+
+namespace dfb::shell {
+namespace {
+
+std::unique_ptr<ShellModel> make_model(int n) {
+  auto m = std::make_unique<ShellModel>(make_rectangle(10, 10, n, n),
+                                        ShellMaterial::make(2.6e8, 0.3, 0.01, 7800));
+  std::vector<int> edge;
+  for (int i = 0; i < m->num_nodes(); ++i) {
+    if (m->topology().is_boundary_node(i)) edge.push_back(i);
+  }
+  m->pin_nodes(edge);
+  m->add_pressure(100.0);
+  return m;
+}
+
+std::vector<double> some_displacement(const ShellModel& m) {
+  std::vector<double> u(m.num_dofs());
+  for (int i = 0; i < m.num_nodes(); ++i) {
+    const Vec3& X = m.mesh().nodes[i];
+    u[3 * i + 2] = 0.01 * X[0] * (10 - X[0]) * X[1] * (10 - X[1]) / 625;
+  }
+  return u;
+}
+
+// Single-element kernel throughput (regular 12-node patch, force + energy), one core.
+void BM_ElementKernel(benchmark::State& st) {
+  auto m = make_model(22);
+  const std::vector<double> u = some_displacement(*m);
+  int e = 0;
+  while (!m->element_is_regular(e)) ++e;
+  std::vector<double> ue(36), f(36);
+  m->gather_displacements(e, u.data(), ue.data());
+  for (auto _ : st) {
+    ElementEnergy en =
+        element_force(12, m->element_table(e), m->element_reference_data(e), ue.data(), f.data());
+    benchmark::DoNotOptimize(en);
+    benchmark::DoNotOptimize(f.data());
+  }
+  st.counters["elem_per_s"] =
+      benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ElementKernel);
+
+// Global internal force (all elements + deterministic gather).
+void BM_InternalForce(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(1)));
+  auto m = make_model(static_cast<int>(st.range(0)));
+  const std::vector<double> u = some_displacement(*m);
+  std::vector<double> f(m->num_dofs());
+  for (auto _ : st) {
+    ElementEnergy en = m->internal_force(u.data(), f.data());
+    benchmark::DoNotOptimize(en);
+  }
+  st.counters["triangles"] = m->num_elements();
+  st.counters["elem_per_s"] = benchmark::Counter(
+      static_cast<double>(st.iterations()) * m->num_elements(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_InternalForce)
+    ->Args({22, 1})
+    ->Args({22, 2})
+    ->Args({71, 1})
+    ->Args({71, 2})
+    ->Args({224, 1})
+    ->Args({224, 2})
+    ->Unit(benchmark::kMillisecond);
+
+// One explicit central-difference step.
+void BM_ExplicitStep(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(1)));
+  auto m = make_model(static_cast<int>(st.range(0)));
+  ShellState s = ShellState::zeros(m->num_nodes());
+  const TimeStepLimit lim{1e-5, "fixed for the benchmark"};
+  ExplicitSolver ex(*m, {1e-5, 0.0}, lim);
+  ex.initialize(s);
+  for (auto _ : st) ex.step(s, 0);
+  st.counters["triangles"] = m->num_elements();
+}
+BENCHMARK(BM_ExplicitStep)
+    ->Args({22, 1})
+    ->Args({22, 2})
+    ->Args({71, 1})
+    ->Args({71, 2})
+    ->Args({224, 1})
+    ->Args({224, 2})
+    ->Unit(benchmark::kMillisecond);
+
+// Implicit step pieces: tangent assembly, sparse LDLT factorisation, solve (manual timing).
+void BM_ImplicitPieces(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(1)));
+  auto m = make_model(static_cast<int>(st.range(0)));
+  const std::vector<double> u = some_displacement(*m);
+  std::vector<double> r(m->num_dofs(), 1.0), du(m->num_dofs());
+  SparseSystem sys(*m);
+  BlockSparse K;
+  double t_asm = 0, t_fac = 0, t_sol = 0;
+  using clk = std::chrono::steady_clock;
+  for (auto _ : st) {
+    const auto t0 = clk::now();
+    m->tangent(u.data(), K);
+    sys.assemble(K, 1.0, 4.0 / (1e-3 * 1e-3));
+    const auto t1 = clk::now();
+    sys.factorize();
+    const auto t2 = clk::now();
+    sys.solve(r.data(), du.data());
+    const auto t3 = clk::now();
+    t_asm += std::chrono::duration<double>(t1 - t0).count();
+    t_fac += std::chrono::duration<double>(t2 - t1).count();
+    t_sol += std::chrono::duration<double>(t3 - t2).count();
+  }
+  const double n = static_cast<double>(st.iterations());
+  st.counters["triangles"] = m->num_elements();
+  st.counters["assembly_ms"] = 1e3 * t_asm / n;
+  st.counters["factor_ms"] = 1e3 * t_fac / n;
+  st.counters["solve_ms"] = 1e3 * t_sol / n;
+}
+BENCHMARK(BM_ImplicitPieces)
+    ->Args({22, 1})
+    ->Args({22, 2})
+    ->Args({71, 1})
+    ->Args({71, 2})
+    ->Args({224, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
+}  // namespace dfb::shell
+
+BENCHMARK_MAIN();
