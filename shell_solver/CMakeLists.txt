@@ -2,6 +2,7 @@
 # beyond mesh import; the protocol driver lives elsewhere.
 add_library(dfb_shell_physics STATIC
   physics/mesh.cpp
+  physics/mesh_gmsh.cpp
   physics/mesh_generators.cpp
   physics/node_sets.cpp
   physics/topology.cpp

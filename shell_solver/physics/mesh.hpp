@@ -43,6 +43,11 @@ void wrap_on_cylinder(Mesh& mesh, double radius, double y0, double y1, double ph
 Mesh read_obj(std::istream& in);
 Mesh read_obj_file(const std::string& path);
 
+/// Gmsh .msh, ASCII format 2.2 or 4.1: 3-node triangles (type 2); other elements skipped,
+/// nodes not used by a triangle dropped (indices follow file order). Throws std::runtime_error.
+Mesh read_gmsh(std::istream& in);
+Mesh read_gmsh_file(const std::string& path);
+
 // ---- node sets chosen by geometry (indices sorted ascending) ----
 std::vector<int> nodes_in_box(const Mesh& m, const Vec3& lo, const Vec3& hi);
 /// Nodes within tol of the plane through `point` with normal `normal`.

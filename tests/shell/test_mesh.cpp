@@ -90,3 +90,29 @@ TEST(Material, EquivalentNetOfThePaper) {
 
 }  // namespace
 }  // namespace dfb::shell
+
+namespace dfb::shell {
+namespace {
+
+TEST(Mesh, GmshImportV2AndV4) {
+  std::istringstream v2(
+      "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
+      "9 5 5 5\n$EndNodes\n$Elements\n4\n1 15 2 0 1 9\n2 1 2 0 1 1 2\n3 2 2 0 1 1 2 3\n"
+      "4 2 2 0 1 1 3 4\n$EndElements\n");
+  const Mesh a = read_gmsh(v2);
+  EXPECT_EQ(a.num_nodes(), 4);  // node 9 (a point) dropped
+  EXPECT_EQ(a.num_triangles(), 2);
+  std::istringstream v4(
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 4 1 4\n2 1 0 4\n1\n2\n3\n4\n0 0 0\n"
+      "1 0 0\n1 1 0\n0 1 0\n$EndNodes\n$Elements\n1 2 1 2\n2 1 2 2\n1 1 2 3\n2 1 3 4\n"
+      "$EndElements\n");
+  const Mesh b = read_gmsh(v4);
+  EXPECT_EQ(b.num_nodes(), 4);
+  ASSERT_EQ(b.num_triangles(), 2);
+  EXPECT_EQ(b.triangles[1], (Tri{0, 2, 3}));
+  std::istringstream bin("$MeshFormat\n4.1 1 8\n$EndMeshFormat\n");
+  EXPECT_THROW(read_gmsh(bin), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace dfb::shell
