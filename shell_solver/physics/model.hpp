@@ -65,6 +65,8 @@ class ShellModel {
   /// is held until the next call. Not scaled by the load factor.
   void set_coupling_forces(const std::vector<int>& ids, const std::vector<Vec3>& forces);
   void clear_coupling_forces();
+  /// The coupling forces currently held (num_dofs values, zero at nodes without one).
+  const std::vector<double>& coupling_forces() const { return f_coupling_; }
   /// f = load_factor * (nodal + pressure + gravity) + coupling; f has num_dofs entries.
   void external_force(double load_factor, double* f) const;
 

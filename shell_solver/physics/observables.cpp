@@ -80,6 +80,22 @@ Vec3 limit_displacement_at_node(const ShellModel& model, const double* u, int no
   return r;
 }
 
+CouplingForceSummary coupling_force_summary(const ShellModel& model, const ShellState& s) {
+  CouplingForceSummary out;
+  const ContactNodes cn = contact_nodes(model, s);
+  const std::vector<double>& f = model.coupling_forces();
+  for (std::size_t k = 0; k < cn.ids.size(); ++k) {
+    const int i = cn.ids[k];
+    double fn = 0;
+    for (int c = 0; c < 3; ++c) {
+      out.total[c] += f[3 * i + c];
+      fn += f[3 * i + c] * cn.normal[k][c];
+    }
+    out.normal += fn;
+  }
+  return out;
+}
+
 EnergySummary energy_summary(const ShellModel& model, const ShellState& s) {
   EnergySummary e;
   const ElementEnergy el = model.elastic_energy(s.u.data());

@@ -29,6 +29,14 @@ std::vector<double> support_reactions(const ShellModel& model, const ShellState&
 /// corner u). Use this, not the control-node value, to compare with continuum solutions.
 Vec3 limit_displacement_at_node(const ShellModel& model, const double* u, int node);
 
+/// Total coupling (DEM) force on the shell and its component along the deformed control-mesh
+/// normals, sum_i f_i . n_i (the paper's "force normal to the deformed surface").
+struct CouplingForceSummary {
+  Vec3 total{0, 0, 0};  ///< [N]
+  double normal = 0;    ///< [N]
+};
+CouplingForceSummary coupling_force_summary(const ShellModel& model, const ShellState& s);
+
 struct EnergySummary {
   double membrane = 0;          ///< stretching energy [J]
   double bending = 0;           ///< bending energy [J]

@@ -76,6 +76,10 @@ TEST(Barrier, CouplingForcesAndContactNodes) {
   std::vector<int> ids = {5, 17, 40};
   std::vector<Vec3> f = {{100, 0, 0}, {50, 0, -10}, {20, 0, 0}};
   m.set_coupling_forces(ids, f);
+  const CouplingForceSummary cf = coupling_force_summary(m, s);
+  EXPECT_DOUBLE_EQ(cf.total[0], 170.0);
+  EXPECT_DOUBLE_EQ(cf.total[2], -10.0);
+  EXPECT_NEAR(std::abs(cf.normal), 170.0, 1e-9);  // normals are +-x on the flat barrier
   const TimeStepLimit lim = stable_time_step(m, s.u.data());
   ExplicitSolver ex(m, {lim.dt, 0.0}, lim);
   ex.initialize(s);
