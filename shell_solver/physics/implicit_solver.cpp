@@ -36,7 +36,7 @@ void ImplicitParams::validate() const {
 }
 
 ImplicitSolver::ImplicitSolver(const ShellModel& model, const ImplicitParams& params)
-    : model_(model), p_(params), sys_(model) {
+    : model_(model), p_(params), sys_(model, params.linear_solver, 0.01 * params.tolerance) {
   p_.validate();
 }
 

@@ -1,8 +1,10 @@
 #include "shell_solver/physics/sparse_system.hpp"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,12 +18,17 @@ struct SparseSystem::Impl {
   Eigen::SparseMatrix<double> A;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+  LinearSolver kind = LinearSolver::kDirectLdlt;
   bool use_lu = false;
   bool analysed = false;
 };
 
-SparseSystem::SparseSystem(const ShellModel& model) : impl_(std::make_unique<Impl>()) {
+SparseSystem::SparseSystem(const ShellModel& model, LinearSolver kind, double cg_tolerance)
+    : impl_(std::make_unique<Impl>()) {
   impl_->model = &model;
+  impl_->kind = kind;
+  impl_->cg.setTolerance(cg_tolerance);
   impl_->free_of_dof.assign(model.num_dofs(), -1);
   for (int i = 0; i < model.num_dofs(); ++i) {
     if (!model.is_fixed(i)) impl_->free_of_dof[i] = impl_->nfree++;
@@ -64,6 +71,13 @@ void SparseSystem::assemble(const BlockSparse& K, double k_coeff, double mass_co
 
 void SparseSystem::factorize() {
   Impl& s = *impl_;
+  if (s.kind == LinearSolver::kConjugateGradient) {
+    s.cg.compute(s.A);
+    if (s.cg.info() != Eigen::Success) {
+      throw std::runtime_error("shell sparse system: CG preconditioner setup failed");
+    }
+    return;
+  }
   if (!s.use_lu) {
     if (!s.analysed) {
       s.ldlt.analyzePattern(s.A);
@@ -89,8 +103,22 @@ void SparseSystem::solve(const double* rhs, double* x) const {
   for (int d = 0; d < nd; ++d) {
     if (s.free_of_dof[d] >= 0) b[s.free_of_dof[d]] = rhs[d];
   }
-  const Eigen::VectorXd y =
-      s.use_lu ? Eigen::VectorXd(s.lu.solve(b)) : Eigen::VectorXd(s.ldlt.solve(b));
+  Eigen::VectorXd y;
+  if (s.kind == LinearSolver::kConjugateGradient) {
+    const double bn = b.norm();
+    if (!(bn > 0)) {
+      std::fill(x, x + nd, 0.0);
+      return;
+    }
+    y = s.cg.solve(b / bn) * bn;  // scaled: Eigen's CG squares norms, tiny rhs would underflow
+    if (s.cg.info() != Eigen::Success) {
+      throw std::runtime_error("shell sparse system: CG did not converge in " +
+                               std::to_string(s.cg.iterations()) + " iterations (error " +
+                               std::to_string(s.cg.error()) + "); use the direct solver");
+    }
+  } else {
+    y = s.use_lu ? Eigen::VectorXd(s.lu.solve(b)) : Eigen::VectorXd(s.ldlt.solve(b));
+  }
   for (int d = 0; d < nd; ++d) x[d] = s.free_of_dof[d] >= 0 ? y[s.free_of_dof[d]] : 0.0;
 }
 

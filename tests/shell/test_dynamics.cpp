@@ -153,6 +153,28 @@ TEST(Dynamics, ExplicitAndImplicitAgree) {
   EXPECT_LT(max_diff, 0.02 * peak);
 }
 
+TEST(Implicit, ConjugateGradientMatchesDirectSolver) {
+  // Same implicit steps with the iterative solver: agree to the Newton tolerance.
+  const PlateSetup p;
+  auto model = testing::square_plate(p, 8, Support::kPinned);
+  model->add_pressure(0.01);
+  ImplicitParams ip;
+  ip.dt = 0.005;
+  ShellState a = ShellState::zeros(model->num_nodes()), b = a;
+  ImplicitSolver direct(*model, ip);
+  ip.linear_solver = LinearSolver::kConjugateGradient;
+  ImplicitSolver cg(*model, ip);
+  direct.initialize(a);
+  cg.initialize(b);
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_TRUE(direct.step(a).converged);
+    const NewtonReport rc = cg.step(b);
+    ASSERT_TRUE(rc.converged) << rc.message;
+  }
+  const int c = testing::centre_node(8);
+  EXPECT_NEAR(a.u[3 * c + 2], b.u[3 * c + 2], 1e-6 * std::abs(a.u[3 * c + 2]));
+}
+
 TEST(Dynamics, MassDampingDissipates) {
   const PlateSetup p;
   auto model = testing::square_plate(p, 6, Support::kPinned);
