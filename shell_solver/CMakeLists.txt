@@ -11,6 +11,7 @@ add_library(dfb_shell_physics STATIC
   physics/material.cpp
   physics/element.cpp
   physics/element_reference.cpp
+  physics/element_tangent.cpp
   physics/model.cpp
   physics/model_assembly.cpp
   physics/explicit_solver.cpp

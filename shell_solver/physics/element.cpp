@@ -218,8 +218,8 @@ ElementEnergy element_force(int P, const double* table, const QpReference* ref, 
   return {em, eb};
 }
 
-void element_tangent(int P, const double* table, const QpReference* ref, const double* u, double* K,
-                     int parts) {
+void element_tangent_reference(int P, const double* table, const QpReference* ref, const double* u,
+                               double* K, int parts) {
   constexpr int L = 4;
   using D = Dual<L>;
   const int n = 3 * P;

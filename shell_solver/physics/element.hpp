@@ -42,10 +42,15 @@ double element_reference(int P, const double* table, const double* X, const Shel
 ElementEnergy element_force(int P, const double* table, const QpReference* ref, const double* u,
                             double* f, int parts = kBothParts);
 
-/// Consistent tangent K = d2U/dx2 (3P x 3P, row-major, overwritten), the exact derivative of
-/// element_force (forward-mode dual numbers), symmetrised.
-void element_tangent(int P, const double* table, const QpReference* ref, const double* x, double* K,
+/// Consistent tangent K = d2U/dx2 (3P x 3P, row-major, overwritten), hand-derived second
+/// derivatives of the Koiter energy (element_tangent.cpp).
+void element_tangent(int P, const double* table, const QpReference* ref, const double* u, double* K,
                      int parts = kBothParts);
+
+/// Reference twin of the tangent: the exact derivative of element_force by forward-mode dual
+/// numbers (3P/4 passes), symmetrised. Slow; the oracle for element_tangent.
+void element_tangent_reference(int P, const double* table, const QpReference* ref, const double* u,
+                               double* K, int parts = kBothParts);
 
 /// Reference twin of the energy: plain tensor-index loops, own reference geometry from the
 /// reference positions X and the current positions x (3P each).
@@ -57,6 +62,6 @@ struct ElementQuality {
   double min_area_ratio;     ///< smallest j/jbar over the quadrature points (NaN if non-finite)
   double min_normal_cosine;  ///< smallest a3(q).a3(q') between its quadrature points; < 0: folded
 };
-ElementQuality element_quality(int P, const double* table, const QpReference* ref, const double* x);
+ElementQuality element_quality(int P, const double* table, const QpReference* ref, const double* u);
 
 }  // namespace dfb::shell

@@ -120,6 +120,24 @@ TEST(Element, TangentIsJacobianOfForce) {
   }
 }
 
+TEST(Element, AnalyticTangentMatchesDualNumberTwin) {
+  // Both are exact: agreement to rounding (1e-10 of the largest entry), for each part.
+  for (Patch p : patches()) {
+    const int n = 3 * p.P();
+    for (int parts : {kMembrane, kBending, kBothParts}) {
+      std::vector<double> Ka(n * n), Kd(n * n);
+      element_tangent(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), Ka.data(), parts);
+      element_tangent_reference(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), Kd.data(),
+                                parts);
+      double kmax = 0;
+      for (double v : Kd) kmax = std::max(kmax, std::abs(v));
+      for (int i = 0; i < n * n; ++i) {
+        ASSERT_NEAR(Ka[i], Kd[i], 1e-10 * kmax) << "parts " << parts << " entry " << i;
+      }
+    }
+  }
+}
+
 TEST(Element, RigidMotionGivesZeroEnergyAndForce) {
   for (Patch p : patches()) {
     // rotation by 0.7 rad about an oblique axis plus a translation
