@@ -98,13 +98,15 @@ BENCHMARK(BM_ExplicitStep)
     ->Args({224, 2})
     ->Unit(benchmark::kMillisecond);
 
-// Implicit step pieces: tangent assembly, sparse LDLT factorisation, solve (manual timing).
+// Implicit step pieces: tangent assembly, sparse LDLT factorisation (or CG set-up), solve
+// (manual timing). Args: n, threads, solver (0 = LDLT, 1 = Jacobi CG with dt = 1 ms).
 void BM_ImplicitPieces(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(1)));
   auto m = make_model(static_cast<int>(st.range(0)));
   const std::vector<double> u = some_displacement(*m);
   std::vector<double> r(m->num_dofs(), 1.0), du(m->num_dofs());
-  SparseSystem sys(*m);
+  SparseSystem sys(*m, st.range(2) ? LinearSolver::kConjugateGradient : LinearSolver::kDirectLdlt,
+                   1e-10);
   BlockSparse K;
   double t_asm = 0, t_fac = 0, t_sol = 0;
   using clk = std::chrono::steady_clock;
@@ -128,11 +130,14 @@ void BM_ImplicitPieces(benchmark::State& st) {
   st.counters["solve_ms"] = 1e3 * t_sol / n;
 }
 BENCHMARK(BM_ImplicitPieces)
-    ->Args({22, 1})
-    ->Args({22, 2})
-    ->Args({71, 1})
-    ->Args({71, 2})
-    ->Args({224, 1})
+    ->Args({22, 1, 0})
+    ->Args({22, 2, 0})
+    ->Args({71, 1, 0})
+    ->Args({71, 2, 0})
+    ->Args({22, 1, 1})
+    ->Args({71, 1, 1})
+    ->Args({224, 1, 1})
+    ->Args({224, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
