@@ -156,3 +156,51 @@ TEST(Nonlinear, CantileverRolledIntoFullCircleByEndMoment) {
 
 }  // namespace
 }  // namespace dfb::shell
+
+namespace dfb::shell {
+namespace {
+
+TEST(Nonlinear, DisplacementControlTracesSnapThroughOfHingedPanel) {
+  // Hinged cylindrical panel under a central point load (Sabir & Lock 1972 geometry: R = 2540,
+  // axial length 508, opening 2 x 0.1 rad, t = 12.7 mm, E = 3102.75 MPa, nu = 0.3; straight
+  // edges hinged, curved edges free). Under load control Newton cannot pass the limit point;
+  // prescribing the centre deflection (a fixed dof scaled by the load factor) traces it: the
+  // reaction rises to a maximum and falls. Literature puts the limit load near 2.2 kN for the
+  // full panel; this coarse 8x8 mesh is checked only for the snap-through shape of the path.
+  const double R = 2540, L = 508, th = 0.1;
+  const int n = 8;
+  Mesh mesh = make_rectangle(L, 1.0, n, n);
+  wrap_on_cylinder(mesh, R, 0.0, 1.0, -th, th);
+  ShellModel model(std::move(mesh), ShellMaterial::make(3.10275, 0.3, 12.7, 1e-9));  // kN, mm
+  std::vector<int> hinged;
+  for (int i = 0; i < model.num_nodes(); ++i) {
+    const double phi = std::atan2(model.mesh().nodes[i][1], model.mesh().nodes[i][2]);
+    if (std::abs(std::abs(phi) - th) < 1e-9) hinged.push_back(i);
+  }
+  model.pin_nodes(hinged);
+  const int centre = (n / 2) * (n + 1) + n / 2;
+  const double w_end = -30.0;  // mm, well past the limit point (~ -10 mm)
+  ShellState s = ShellState::zeros(model.num_nodes());
+  std::vector<double> load;
+  const int steps = 30;
+  for (int k = 1; k <= steps; ++k) {
+    model.fix_dof(centre, 2, w_end * k / steps);
+    StaticParams sp;  // one increment from the previous state to the new prescribed value
+    const StaticReport rep = solve_static(model, s, sp);
+    ASSERT_TRUE(rep.converged) << "increment " << k << ": " << rep.message;
+    load.push_back(-support_reactions(model, s)[3 * centre + 2]);  // force applied on the shell
+  }
+  // first local maximum (the limit point), then the valley after it
+  std::size_t ip = 0;
+  while (ip + 1 < load.size() && load[ip + 1] > load[ip]) ++ip;
+  const auto valley = std::min_element(load.begin() + ip, load.end());
+  std::printf("panel: limit load %.3f kN at w = %.0f mm, valley %.3f kN at w = %.0f mm\n", load[ip],
+              w_end * (ip + 1) / steps, *valley, w_end * (1 + (valley - load.begin())) / steps);
+  // Measured: limit 2.06 kN at 13 mm, valley 0.58 kN at 20 mm, then stiffening.
+  EXPECT_GT(ip, 3u);                   // rises first
+  EXPECT_LT(ip, load.size() - 3);      // the limit point is inside the path
+  EXPECT_LT(*valley, 0.7 * load[ip]);  // then falls: snap-through
+}
+
+}  // namespace
+}  // namespace dfb::shell
