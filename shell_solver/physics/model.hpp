@@ -77,7 +77,8 @@ class ShellModel {
   /// Internal force f = dU/du (num_dofs, overwritten) and total elastic energy. per_element, if
   /// given, receives each element's energy (stiffness factor included).
   ElementEnergy internal_force(const double* u, double* f,
-                               std::vector<ElementEnergy>* per_element = nullptr) const;
+                               std::vector<ElementEnergy>* per_element = nullptr,
+                               int parts = kBothParts) const;
   ElementEnergy elastic_energy(const double* u) const;
   /// Elastic energy per unit reference area of each element [J/m^2], stretching and bending.
   std::vector<ElementEnergy> energy_density(const double* u) const;

@@ -14,7 +14,7 @@ constexpr int kMaxPatch = 64;  // patch sizes are ~12-20; guarded below
 }  // namespace
 
 ElementEnergy ShellModel::internal_force(const double* u, double* f,
-                                         std::vector<ElementEnergy>* per_element) const {
+                                         std::vector<ElementEnergy>* per_element, int parts) const {
   const int ne = num_elements();
   std::vector<ElementEnergy> local;
   std::vector<ElementEnergy>& energies = per_element ? *per_element : local;
@@ -30,7 +30,7 @@ ElementEnergy ShellModel::internal_force(const double* u, double* f,
       gather_displacements(e, u, x.data());
       double* fe = buf + force_off_[e];
       ElementEnergy en =
-          element_force(P, element_table(e), element_reference_data(e), x.data(), fe);
+          element_force(P, element_table(e), element_reference_data(e), x.data(), fe, parts);
       const double s = factor_[e];
       if (s != 1.0) {
         for (int i = 0; i < 3 * P; ++i) fe[i] *= s;

@@ -1,5 +1,6 @@
 #include "shell_solver/physics/time_step.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -26,8 +27,8 @@ void block_matvec_free(const ShellModel& model, const BlockSparse& K, const doub
   }
 }
 
-double max_eigenvalue_mass_stiffness(const ShellModel& model, const BlockSparse& K,
-                                     int iterations) {
+double max_eigenvalue_mass_stiffness(const ShellModel& model, const BlockSparse& K, int iterations,
+                                     std::vector<double>* mode, double rel_tol) {
   // Symmetric form: A = M^-1/2 K M^-1/2 has the eigenvalues of M^-1 K.
   const int nd = model.num_dofs();
   const auto& m = model.lumped_mass();
@@ -39,7 +40,7 @@ double max_eigenvalue_mass_stiffness(const ShellModel& model, const BlockSparse&
     seed ^= seed << 17;
     x[i] = model.is_fixed(i) ? 0.0 : static_cast<double>(seed % 2001) / 1000.0 - 1.0;
   }
-  double lambda = 0;
+  double lambda = 0, lambda_old = 0;
   for (int it = 0; it < iterations; ++it) {
     double nrm = 0;
     for (double v : x) nrm += v * v;
@@ -54,6 +55,14 @@ double max_eigenvalue_mass_stiffness(const ShellModel& model, const BlockSparse&
     }
     lambda = rq;
     x.swap(y);
+    if (it % 10 == 9) {
+      if (std::abs(lambda - lambda_old) <= rel_tol * std::abs(lambda)) break;
+      lambda_old = lambda;
+    }
+  }
+  if (mode) {
+    mode->assign(nd, 0.0);
+    for (int i = 0; i < nd; ++i) (*mode)[i] = x[i] / std::sqrt(m[i / 3]);
   }
   return lambda;
 }
@@ -71,18 +80,41 @@ TimeStepLimit stable_time_step(const ShellModel& model, const double* u, double 
   }
   BlockSparse K;
   model.tangent(u, K, kBothParts);
-  const double lam = max_eigenvalue_mass_stiffness(model, K, iterations);
-  model.tangent(u, K, kMembrane);
-  const double lam_m = max_eigenvalue_mass_stiffness(model, K, iterations);
-  model.tangent(u, K, kBending);
-  const double lam_b = max_eigenvalue_mass_stiffness(model, K, iterations);
+  std::vector<double> phi;
+  const double lam = max_eigenvalue_mass_stiffness(model, K, iterations, &phi, 1e-6);
+  // membrane / bending shares of phi.K.phi by central differences of the two force parts
+  const int nd = model.num_dofs();
+  double pmax = 0;
+  for (double v : phi) pmax = std::max(pmax, std::abs(v));
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const Vec3& p : model.mesh().nodes) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+  const double size = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+  const double eps = 1e-7 * size / std::max(pmax, 1e-300);
+  std::vector<double> up(u, u + nd), um(u, u + nd), fp(nd), fm(nd);
+  for (int i = 0; i < nd; ++i) {
+    up[i] += eps * phi[i];
+    um[i] -= eps * phi[i];
+  }
+  double share[2] = {0, 0};
+  const int part[2] = {kMembrane, kBending};
+  for (int k = 0; k < 2; ++k) {
+    model.internal_force(up.data(), fp.data(), nullptr, part[k]);
+    model.internal_force(um.data(), fm.data(), nullptr, part[k]);
+    for (int i = 0; i < nd; ++i) {
+      if (!model.is_fixed(i)) share[k] += phi[i] * (fp[i] - fm[i]) / (2 * eps);
+    }
+  }
+  const double tot = std::abs(share[0]) + std::abs(share[1]);
+  const double membrane_share = tot > 0 ? std::abs(share[0]) / tot : 0.5;
   TimeStepLimit out;
-  const double omega = std::sqrt(std::max(lam, std::max(lam_m, lam_b)));
+  const double omega = std::sqrt(lam);
   out.dt = safety * 2.0 / omega;
   std::ostringstream os;
-  os << (lam_b >= lam_m ? "bending" : "membrane") << " stiffness (omega_max = " << omega
-     << " rad/s; membrane alone " << std::sqrt(lam_m) << ", bending alone " << std::sqrt(lam_b)
-     << "; safety " << safety << ")";
+  os << (membrane_share >= 0.5 ? "membrane" : "bending") << " stiffness (omega_max = " << omega
+     << " rad/s, top mode " << std::lround(100 * membrane_share) << " % membrane energy; safety "
+     << safety << ")";
   out.limit = os.str();
   return out;
 }
