@@ -81,6 +81,16 @@ TEST(Explicit, StableStepIsNamedAndEnforced) {
   for (int k = 0; k < 3000; ++k) ASSERT_FALSE(ok.step(s2, 100).has_value()) << "step " << k;
 }
 
+TEST(Explicit, StableStepNamesBendingForAThickPlate) {
+  // omega_b / omega_m ~ (h / sqrt(12)) (pi / spacing): h = 0.3 on spacing 1/8 -> ~2, bending binds.
+  PlateSetup p;
+  p.h = 0.3;
+  auto model = testing::square_plate(p, 8, Support::kPinned);
+  std::vector<double> u(model->num_dofs(), 0.0);
+  const TimeStepLimit lim = stable_time_step(*model, u.data());
+  EXPECT_EQ(lim.limit.rfind("bending", 0), 0u) << lim.limit;
+}
+
 TEST(Explicit, RestartIsBitIdentical) {
   const PlateSetup p;
   auto model = testing::square_plate(p, 8, Support::kPinned);
