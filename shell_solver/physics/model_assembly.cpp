@@ -149,13 +149,22 @@ std::optional<std::string> ShellModel::check_state(const ShellState& s,
              " s); the time step is probably above the stable limit";
     }
   }
-  std::vector<double> x(3 * kMaxPatch);
-  for (int e = 0; e < num_elements(); ++e) {
-    const int P = element_patch_size(e);
-    if (3 * P > static_cast<int>(x.size())) x.resize(3 * P);
-    gather_displacements(e, s.u.data(), x.data());
-    const ElementQuality qu =
-        element_quality(P, element_table(e), element_reference_data(e), x.data());
+  // element checks in parallel, the first failing element (lowest index) reported
+  const int ne = num_elements();
+  std::vector<ElementQuality> quality(ne);
+#pragma omp parallel if (ne >= min_parallel_)
+  {
+    std::vector<double> x(3 * kMaxPatch);
+#pragma omp for schedule(static)
+    for (int e = 0; e < ne; ++e) {
+      const int P = element_patch_size(e);
+      if (3 * P > static_cast<int>(x.size())) x.resize(3 * P);
+      gather_displacements(e, s.u.data(), x.data());
+      quality[e] = element_quality(P, element_table(e), element_reference_data(e), x.data());
+    }
+  }
+  for (int e = 0; e < ne; ++e) {
+    const ElementQuality& qu = quality[e];
     if (!(qu.min_area_ratio >= min_area_ratio)) {
       return "element " + std::to_string(e) + ": deformed/reference area ratio " +
              std::to_string(qu.min_area_ratio) + " below the limit " +
