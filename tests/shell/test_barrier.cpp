@@ -32,7 +32,7 @@ Barrier make_barrier(double spacing) {
   return b;
 }
 
-TEST(Barrier, StaticPressureReactionsBalanceTheLoad) {
+TEST(shell_Barrier, StaticPressureReactionsBalanceTheLoad) {
   Barrier b = make_barrier(0.5);
   EXPECT_FALSE(b.rim_elements.empty());
   ShellModel& m = *b.model;
@@ -65,7 +65,7 @@ TEST(Barrier, StaticPressureReactionsBalanceTheLoad) {
   EXPECT_EQ(static_cast<int>(dens.size()), m.num_elements());
 }
 
-TEST(Barrier, CouplingForcesAndContactNodes) {
+TEST(shell_Barrier, CouplingForcesAndContactNodes) {
   Barrier b = make_barrier(0.5);
   ShellModel& m = *b.model;
   ShellState s = ShellState::zeros(m.num_nodes());
@@ -90,7 +90,7 @@ TEST(Barrier, CouplingForcesAndContactNodes) {
   EXPECT_THROW(m.set_coupling_forces({1, 2}, {{0, 0, 0}}), std::invalid_argument);
 }
 
-TEST(Barrier, StiffBarrierStepIsReportedForSteel) {
+TEST(shell_Barrier, StiffBarrierStepIsReportedForSteel) {
   // E = 200 GPa: the membrane-bound explicit step scales with 1/sqrt(E) (to the 1 % of the
   // power iteration) and the run at that step stays stable.
   ShellModel m(make_half_disc(4.0, 0.5), ShellMaterial::make(200e9, 0.3, 0.01, 7850));

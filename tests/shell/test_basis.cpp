@@ -10,7 +10,7 @@
 namespace dfb::shell {
 namespace {
 
-TEST(BoxSpline, PartitionOfUnityAndLinearPrecision) {
+TEST(shell_BoxSpline, PartitionOfUnityAndLinearPrecision) {
   // lattice coordinates of the 12 control points (see box_spline.hpp)
   const double P[12][2] = {{0, -1}, {-1, 0}, {1, -1}, {0, 0}, {-1, 1}, {2, -1},
                            {1, 0},  {0, 1},  {-1, 2}, {2, 0}, {1, 1},  {0, 2}};
@@ -38,7 +38,7 @@ TEST(BoxSpline, PartitionOfUnityAndLinearPrecision) {
   }
 }
 
-TEST(SubdivisionBasis, GeneralPathReproducesBoxSplineOnRegularElement) {
+TEST(shell_SubdivisionBasis, GeneralPathReproducesBoxSplineOnRegularElement) {
   const Mesh m = make_rectangle(1, 1, 8, 8);
   const Topology topo(m);
   const int tri = 2 * (3 * 8 + 3);  // interior cell (3,3)
@@ -82,9 +82,9 @@ void limit_point(const Mesh& m, const Topology& topo, int t, double v, double w,
   for (int k = 0; k < 3; ++k) n[k] /= l;
 }
 
-class ExtraordinaryDisc : public ::testing::TestWithParam<int> {};
+class shell_ExtraordinaryDisc : public ::testing::TestWithParam<int> {};
 
-TEST_P(ExtraordinaryDisc, PartitionOfUnityAndC1AcrossEdges) {
+TEST_P(shell_ExtraordinaryDisc, PartitionOfUnityAndC1AcrossEdges) {
   Mesh m = testing::polygon_disc(GetParam(), 4);
   testing::Lcg rng;
   for (Vec3& p : m.nodes) p[2] = 0.1 * rng.next();  // curved, non-symmetric surface
@@ -137,9 +137,9 @@ TEST_P(ExtraordinaryDisc, PartitionOfUnityAndC1AcrossEdges) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Valence, ExtraordinaryDisc, ::testing::Values(5, 7, 6));
+INSTANTIATE_TEST_SUITE_P(Valence, shell_ExtraordinaryDisc, ::testing::Values(5, 7, 6));
 
-TEST(SubdivisionBasis, BoundaryCurveOfFlatPlateIsTheEdge) {
+TEST(shell_SubdivisionBasis, BoundaryCurveOfFlatPlateIsTheEdge) {
   // Crease rules: the limit boundary of a flat rectangle is the rectangle's edge itself.
   const Mesh m = make_rectangle(2, 1, 4, 2);
   const Topology topo(m);

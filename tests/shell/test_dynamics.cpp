@@ -29,7 +29,7 @@ ShellState initial_velocity_state(const ShellModel& model, double amp) {
   return s;
 }
 
-TEST(Explicit, ConservesEnergyWithoutDamping) {
+TEST(shell_Explicit, ConservesEnergyWithoutDamping) {
   const PlateSetup p;
   auto model = testing::square_plate(p, 8, Support::kPinned);
   ShellState s = initial_velocity_state(*model, 0.05);  // w ~ 0.01 = h: mildly nonlinear
@@ -52,7 +52,7 @@ TEST(Explicit, ConservesEnergyWithoutDamping) {
   EXPECT_LT(max_dev / e0, 1e-3);
 }
 
-TEST(Explicit, StableStepIsNamedAndEnforced) {
+TEST(shell_Explicit, StableStepIsNamedAndEnforced) {
   const PlateSetup p;
   auto model = testing::square_plate(p, 8, Support::kPinned);
   ShellState s = initial_velocity_state(*model, 0.05);
@@ -81,7 +81,7 @@ TEST(Explicit, StableStepIsNamedAndEnforced) {
   for (int k = 0; k < 3000; ++k) ASSERT_FALSE(ok.step(s2, 100).has_value()) << "step " << k;
 }
 
-TEST(Explicit, StableStepNamesBendingForAThickPlate) {
+TEST(shell_Explicit, StableStepNamesBendingForAThickPlate) {
   // omega_b / omega_m ~ (h / sqrt(12)) (pi / spacing): h = 0.3 on spacing 1/8 -> ~2, bending binds.
   PlateSetup p;
   p.h = 0.3;
@@ -91,7 +91,7 @@ TEST(Explicit, StableStepNamesBendingForAThickPlate) {
   EXPECT_EQ(lim.limit.rfind("bending", 0), 0u) << lim.limit;
 }
 
-TEST(Explicit, RestartIsBitIdentical) {
+TEST(shell_Explicit, RestartIsBitIdentical) {
   const PlateSetup p;
   auto model = testing::square_plate(p, 8, Support::kPinned);
   model->add_pressure(0.05);
@@ -108,7 +108,7 @@ TEST(Explicit, RestartIsBitIdentical) {
   EXPECT_TRUE(r == s);
 }
 
-TEST(Implicit, RestartIsBitIdentical) {
+TEST(shell_Implicit, RestartIsBitIdentical) {
   const PlateSetup p;
   auto model = testing::square_plate(p, 6, Support::kPinned);
   model->add_pressure(0.05);
@@ -127,7 +127,7 @@ TEST(Implicit, RestartIsBitIdentical) {
   EXPECT_TRUE(r == s);
 }
 
-TEST(Dynamics, ExplicitAndImplicitAgree) {
+TEST(shell_Dynamics, ExplicitAndImplicitAgree) {
   // Pinned plate, uniform pressure suddenly applied: the centre oscillates about the static
   // deflection with the first period T1 = 2 pi / omega_11 ~ 1.05 s. Implicit dt = T1/200
   // (period error (omega dt)^2/12 ~ 1e-4) against explicit at its stable step; over 0.6 s the
@@ -163,7 +163,7 @@ TEST(Dynamics, ExplicitAndImplicitAgree) {
   EXPECT_LT(max_diff, 0.02 * peak);
 }
 
-TEST(Implicit, ConjugateGradientMatchesDirectSolver) {
+TEST(shell_Implicit, ConjugateGradientMatchesDirectSolver) {
   // Same implicit steps with the iterative solver: agree to the Newton tolerance.
   const PlateSetup p;
   auto model = testing::square_plate(p, 8, Support::kPinned);
@@ -185,7 +185,7 @@ TEST(Implicit, ConjugateGradientMatchesDirectSolver) {
   EXPECT_NEAR(a.u[3 * c + 2], b.u[3 * c + 2], 1e-6 * std::abs(a.u[3 * c + 2]));
 }
 
-TEST(Dynamics, MassDampingDissipates) {
+TEST(shell_Dynamics, MassDampingDissipates) {
   const PlateSetup p;
   auto model = testing::square_plate(p, 6, Support::kPinned);
   ShellState s = initial_velocity_state(*model, 0.02);

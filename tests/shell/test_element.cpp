@@ -62,7 +62,7 @@ double total(const ElementEnergy& e) {
   return e.membrane + e.bending;
 }
 
-TEST(Element, EnergyMatchesReferenceTwin) {
+TEST(shell_Element, EnergyMatchesReferenceTwin) {
   for (const Patch& p : patches()) {
     const ElementEnergy fast =
         element_force(p.P(), p.eb.table.data(), p.ref.data(), p.u.data(), nullptr);
@@ -74,7 +74,7 @@ TEST(Element, EnergyMatchesReferenceTwin) {
   }
 }
 
-TEST(Element, ForceIsGradientOfEnergy) {
+TEST(shell_Element, ForceIsGradientOfEnergy) {
   // Central differences of the reference-twin energy: truncation O(h^2 U''') and rounding
   // O(eps U / h); with h = 1e-6 (lengths ~0.2) both are ~1e-7 relative to the force scale.
   for (Patch p : patches()) {
@@ -98,7 +98,7 @@ TEST(Element, ForceIsGradientOfEnergy) {
   }
 }
 
-TEST(Element, TangentIsJacobianOfForce) {
+TEST(shell_Element, TangentIsJacobianOfForce) {
   for (Patch p : patches()) {
     const int n = 3 * p.P();
     std::vector<double> K(n * n), fp(n), fm(n);
@@ -120,7 +120,7 @@ TEST(Element, TangentIsJacobianOfForce) {
   }
 }
 
-TEST(Element, AnalyticTangentMatchesDualNumberTwin) {
+TEST(shell_Element, AnalyticTangentMatchesDualNumberTwin) {
   // Both are exact: agreement to rounding (1e-10 of the largest entry), for each part.
   for (Patch p : patches()) {
     const int n = 3 * p.P();
@@ -138,7 +138,7 @@ TEST(Element, AnalyticTangentMatchesDualNumberTwin) {
   }
 }
 
-TEST(Element, RigidMotionGivesZeroEnergyAndForce) {
+TEST(shell_Element, RigidMotionGivesZeroEnergyAndForce) {
   for (Patch p : patches()) {
     // rotation by 0.7 rad about an oblique axis plus a translation
     const double c = std::cos(0.7), s = std::sin(0.7);
@@ -158,7 +158,7 @@ TEST(Element, RigidMotionGivesZeroEnergyAndForce) {
   }
 }
 
-TEST(Element, UniformStretchGivesExactMembraneEnergy) {
+TEST(shell_Element, UniformStretchGivesExactMembraneEnergy) {
   // Flat plate stretched by x -> (1+ex) x, y -> (1+ey) y: Green-Lagrange strain
   // E_xx = ex + ex^2/2, E_yy likewise; energy = area h E/(1-nu^2)/2 (Exx^2 + Eyy^2 + 2 nu Exx Eyy)
   // exactly (constant strain is integrated exactly), no bending.

@@ -11,7 +11,7 @@
 namespace dfb::shell {
 namespace {
 
-TEST(Mesh, RectangleHasRegularInterior) {
+TEST(shell_Mesh, RectangleHasRegularInterior) {
   const Mesh m = make_rectangle(2, 1, 4, 2);
   EXPECT_EQ(m.num_nodes(), 15);
   EXPECT_EQ(m.num_triangles(), 16);
@@ -23,7 +23,7 @@ TEST(Mesh, RectangleHasRegularInterior) {
   EXPECT_FALSE(topo.is_corner_node(2));
 }
 
-TEST(Mesh, HalfDiscBarrier) {
+TEST(shell_Mesh, HalfDiscBarrier) {
   const double R = 4.0, s = 0.5;
   const Mesh m = make_half_disc(R, s);
   const int K = 8;
@@ -47,7 +47,7 @@ TEST(Mesh, HalfDiscBarrier) {
   EXPECT_EQ(static_cast<int>(top.size()), 2 * K + 1);
 }
 
-TEST(Mesh, ObjImportAndErrors) {
+TEST(shell_Mesh, ObjImportAndErrors) {
   std::istringstream in("# quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1 2/2 3/3 4/4\n");
   const Mesh m = read_obj(in);
   EXPECT_EQ(m.num_nodes(), 4);
@@ -62,7 +62,7 @@ TEST(Mesh, ObjImportAndErrors) {
   }
 }
 
-TEST(Mesh, NodeSets) {
+TEST(shell_Mesh, NodeSets) {
   const Mesh m = make_rectangle(1, 1, 2, 2);
   EXPECT_EQ(nodes_in_box(m, {-0.1, -0.1, -1}, {0.6, 0.1, 1}), (std::vector<int>{0, 1}));
   EXPECT_EQ(nodes_by_index(m, {3, 1, 3}), (std::vector<int>{1, 3}));
@@ -70,7 +70,7 @@ TEST(Mesh, NodeSets) {
   EXPECT_EQ(triangles_with_all_nodes_in(m, {0, 1, 3, 4}).size(), 2u);
 }
 
-TEST(Material, ValidationNamesParameterAndRange) {
+TEST(shell_Material, ValidationNamesParameterAndRange) {
   try {
     ShellMaterial::make(2e11, 0.6, 0.01, 7800);
     FAIL();
@@ -81,7 +81,7 @@ TEST(Material, ValidationNamesParameterAndRange) {
   EXPECT_THROW(ShellMaterial::make(-1, 0.3, 0.01, 7800), std::invalid_argument);
 }
 
-TEST(Material, EquivalentNetOfThePaper) {
+TEST(shell_Material, EquivalentNetOfThePaper) {
   // s = 0.3 m, r_c = 1.1 mm, E_c = 200 GPa, h_s = 0.01 m: pi*200e9*1.21e-6/0.3/0.01 = 0.253 GPa,
   // the paper rounds to 0.26 GPa.
   const double Es = equivalent_net_modulus(1.1e-3, 0.3, 200e9, 0.01);
@@ -94,7 +94,7 @@ TEST(Material, EquivalentNetOfThePaper) {
 namespace dfb::shell {
 namespace {
 
-TEST(Mesh, GmshImportV2AndV4) {
+TEST(shell_Mesh, GmshImportV2AndV4) {
   std::istringstream v2(
       "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
       "9 5 5 5\n$EndNodes\n$Elements\n4\n1 15 2 0 1 9\n2 1 2 0 1 1 2\n3 2 2 0 1 1 2 3\n"

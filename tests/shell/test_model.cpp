@@ -12,7 +12,7 @@ namespace {
 
 const ShellMaterial kMat = ShellMaterial::make(2.0e9, 0.3, 0.01, 7800);
 
-TEST(Model, LumpedMassSumsToPlateMass) {
+TEST(shell_Model, LumpedMassSumsToPlateMass) {
   const ShellModel model(make_rectangle(2, 1, 8, 4), kMat);
   double m = 0;
   for (double x : model.lumped_mass()) m += x;
@@ -21,7 +21,7 @@ TEST(Model, LumpedMassSumsToPlateMass) {
   EXPECT_NEAR(m, 156.0, 156.0 * 1e-3);
 }
 
-TEST(Model, RigidMotionGivesZeroGlobalForce) {
+TEST(shell_Model, RigidMotionGivesZeroGlobalForce) {
   Mesh mesh = testing::polygon_disc(7, 4);
   for (Vec3& p : mesh.nodes) p[2] = 0.1 * p[0] * p[0];
   const ShellModel model(std::move(mesh), kMat);
@@ -38,7 +38,7 @@ TEST(Model, RigidMotionGivesZeroGlobalForce) {
   for (double v : f) EXPECT_NEAR(v, 0.0, 1e-3);
 }
 
-TEST(Model, AssemblyBitIdenticalForAnyThreadCount) {
+TEST(shell_Model, AssemblyBitIdenticalForAnyThreadCount) {
   Mesh mesh = make_half_disc(4.0, 0.4);
   ShellModel model(std::move(mesh), kMat);
   model.set_min_parallel_elements(1);  // force the parallel path on this small mesh
@@ -61,7 +61,7 @@ TEST(Model, AssemblyBitIdenticalForAnyThreadCount) {
   EXPECT_EQ(k1.values, k2.values);
 }
 
-TEST(Model, InvertedElementIsNamed) {
+TEST(shell_Model, InvertedElementIsNamed) {
   const ShellModel model(make_rectangle(1, 1, 4, 4), kMat);
   ShellState s = ShellState::zeros(model.num_nodes());
   EXPECT_FALSE(model.check_state(s).has_value());

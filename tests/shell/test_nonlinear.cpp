@@ -59,7 +59,7 @@ void add_moment(const ShellModel& m, const std::vector<double>& u, const std::ve
   }
 }
 
-TEST(Nonlinear, CantileverRolledIntoFullCircleByEndMoment) {
+TEST(shell_Nonlinear, CantileverRolledIntoFullCircleByEndMoment) {
   const double L = 1.0, b = 0.1, h = 0.01, E = 1.2e7;
   const int nx = 32, ny = 2;
   ShellModel model(make_rectangle(L, b, nx, ny), ShellMaterial::make(E, 0.0, h, 1000));
@@ -160,7 +160,7 @@ TEST(Nonlinear, CantileverRolledIntoFullCircleByEndMoment) {
 namespace dfb::shell {
 namespace {
 
-TEST(Nonlinear, DisplacementControlTracesSnapThroughOfHingedPanel) {
+TEST(shell_Nonlinear, DisplacementControlTracesSnapThroughOfHingedPanel) {
   // Hinged cylindrical panel under a central point load (Sabir & Lock 1972 geometry: R = 2540,
   // axial length 508, opening 2 x 0.1 rad, t = 12.7 mm, E = 3102.75 MPa, nu = 0.3; straight
   // edges hinged, curved edges free). Under load control Newton cannot pass the limit point;

@@ -50,15 +50,15 @@ void check_convergence(Support sup, double alpha, double tol_extrapolated) {
   EXPECT_NEAR(2 * w16 - w8, 1.0, tol_extrapolated);
 }
 
-TEST(Plate, SimplySupportedUnderPressureConvergesToKirchhoff) {
+TEST(shell_Plate, SimplySupportedUnderPressureConvergesToKirchhoff) {
   check_convergence(Support::kPinned, 0.00406, 0.005);
 }
 
-TEST(Plate, ClampedUnderPressureConvergesToKirchhoff) {
+TEST(shell_Plate, ClampedUnderPressureConvergesToKirchhoff) {
   check_convergence(Support::kClamped, 0.00126, 0.03);
 }
 
-TEST(Plate, FirstNaturalFrequencyOfSimplySupportedPlate) {
+TEST(shell_Plate, FirstNaturalFrequencyOfSimplySupportedPlate) {
   const PlateSetup p;
   const int n = 12;
   auto model = testing::square_plate(p, n, Support::kPinned);

@@ -38,7 +38,7 @@ double scordelis_lo(int n) {
   return -limit_displacement_at_node(model, s.u.data(), mid)[2];
 }
 
-TEST(ScordelisLo, MidsideDisplacementConverges) {
+TEST(shell_ScordelisLo, MidsideDisplacementConverges) {
   const double ref = 0.3024;
   const double w8 = scordelis_lo(8), w16 = scordelis_lo(16);
   std::printf("Scordelis-Lo: n=8 %.5f, n=16 %.5f (ref %.4f)\n", w8, w16, ref);
