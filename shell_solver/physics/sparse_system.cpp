@@ -22,6 +22,9 @@ struct SparseSystem::Impl {
   LinearSolver kind = LinearSolver::kDirectLdlt;
   bool use_lu = false;
   bool analysed = false;
+  std::vector<int> slot;         // value index of each block entry of K (-1: fixed dof)
+  std::vector<int> diag_slot;    // value index of each free dof's diagonal
+  std::vector<int> dof_of_free;  // global dof of each free index
 };
 
 SparseSystem::SparseSystem(const ShellModel& model, LinearSolver kind, double cg_tolerance)
@@ -42,31 +45,51 @@ int SparseSystem::num_free() const {
 }
 
 void SparseSystem::assemble(const BlockSparse& K, double k_coeff, double mass_coeff) {
-  const ShellModel& m = *impl_->model;
-  const auto& fd = impl_->free_of_dof;
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(K.values.size() + m.num_dofs());
-  for (int i = 0; i < m.num_nodes(); ++i) {
-    for (int b = K.row_ptr[i]; b < K.row_ptr[i + 1]; ++b) {
-      const int j = K.col[b];
-      const double* blk = K.values.data() + 9 * static_cast<std::size_t>(b);
+  Impl& s = *impl_;
+  const ShellModel& m = *s.model;
+  const auto& fd = s.free_of_dof;
+  if (s.slot.size() != K.values.size()) {
+    // First call: the compressed structure over the free dofs, built once (the model's block
+    // pattern is fixed) and symmetric, so the same arrays serve as CSR and as Eigen's CSC.
+    s.slot.assign(K.values.size(), -1);
+    s.diag_slot.assign(s.nfree, -1);
+    s.dof_of_free.assign(s.nfree, -1);
+    std::vector<int> outer(s.nfree + 1, 0), inner;
+    int nnz = 0;
+    for (int i = 0; i < m.num_nodes(); ++i) {
       for (int r = 0; r < 3; ++r) {
         const int fr = fd[3 * i + r];
         if (fr < 0) continue;
-        for (int c = 0; c < 3; ++c) {
-          const int fc = fd[3 * j + c];
-          if (fc >= 0) trip.emplace_back(fr, fc, k_coeff * blk[3 * r + c]);
+        outer[fr] = nnz;
+        s.dof_of_free[fr] = 3 * i + r;
+        for (int b = K.row_ptr[i]; b < K.row_ptr[i + 1]; ++b) {
+          for (int c = 0; c < 3; ++c) {
+            const int fc = fd[3 * K.col[b] + c];
+            if (fc < 0) continue;
+            s.slot[9 * static_cast<std::size_t>(b) + 3 * r + c] = nnz;
+            if (fc == fr) s.diag_slot[fr] = nnz;
+            inner.push_back(fc);
+            ++nnz;
+          }
         }
       }
     }
+    outer[s.nfree] = nnz;
+    s.A.resize(s.nfree, s.nfree);
+    s.A.resizeNonZeros(nnz);
+    std::copy(outer.begin(), outer.end(), s.A.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), s.A.innerIndexPtr());
   }
-  for (int d = 0; d < m.num_dofs(); ++d) {
-    if (fd[d] >= 0 && mass_coeff != 0) {
-      trip.emplace_back(fd[d], fd[d], mass_coeff * m.lumped_mass()[d / 3]);
+  double* v = s.A.valuePtr();
+  const std::size_t nv = s.slot.size();
+  for (std::size_t k = 0; k < nv; ++k) {
+    if (s.slot[k] >= 0) v[s.slot[k]] = k_coeff * K.values[k];
+  }
+  if (mass_coeff != 0) {
+    for (int f = 0; f < s.nfree; ++f) {
+      v[s.diag_slot[f]] += mass_coeff * m.lumped_mass()[s.dof_of_free[f] / 3];
     }
   }
-  impl_->A.resize(impl_->nfree, impl_->nfree);
-  impl_->A.setFromTriplets(trip.begin(), trip.end());
 }
 
 void SparseSystem::factorize() {
