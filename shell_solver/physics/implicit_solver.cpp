@@ -79,8 +79,10 @@ NewtonReport ImplicitSolver::step(ShellState& s) {
       v[i] = s.v[i] + 0.5 * dt * (s.a[i] + a[i]);
     }
     model_.internal_force(u.data(), fi.data());
-    model_.tangent(u.data(), K_);
-    if (be > 0) block_matvec_free(model_, K_, v.data(), kv.data());
+    if (be > 0) {  // stiffness-proportional damping force needs the tangent now
+      model_.tangent(u.data(), K_);
+      block_matvec_free(model_, K_, v.data(), kv.data());
+    }
     double scale = 0;
     for (int i = 0; i < nd; ++i) {
       const double mi = m[i / 3];
@@ -100,6 +102,7 @@ NewtonReport ImplicitSolver::step(ShellState& s) {
       break;
     }
     if (it == p_.max_iterations) break;
+    if (!(be > 0)) model_.tangent(u.data(), K_);
     const double c_m = 4.0 / (dt * dt) + 2.0 * al / dt;
     sys_.assemble(K_, 1.0 + 2.0 * be / dt, c_m);
     sys_.factorize();
