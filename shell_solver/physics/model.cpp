@@ -115,25 +115,6 @@ void ShellModel::build_pattern() {
     pattern_col_.insert(pattern_col_.end(), adj[i].begin(), adj[i].end());
     pattern_ptr_.push_back(static_cast<int>(pattern_col_.size()));
   }
-  // greedy colouring: elements sharing a patch node get different colours
-  std::vector<std::vector<int>> node_colours(n);
-  colours_.clear();
-  for (int e = 0; e < ne; ++e) {
-    const int P = element_patch_size(e);
-    const int* p = element_patch(e);
-    int c = 0;
-    for (;; ++c) {
-      bool used = false;
-      for (int a = 0; a < P && !used; ++a) {
-        used = std::find(node_colours[p[a]].begin(), node_colours[p[a]].end(), c) !=
-               node_colours[p[a]].end();
-      }
-      if (!used) break;
-    }
-    if (c == static_cast<int>(colours_.size())) colours_.emplace_back();
-    colours_[c].push_back(e);
-    for (int a = 0; a < P; ++a) node_colours[p[a]].push_back(c);
-  }
 }
 
 void ShellModel::set_stiffness_factor(const std::vector<int>& elements, double factor) {

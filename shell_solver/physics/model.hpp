@@ -125,8 +125,7 @@ class ShellModel {
   // index the per-element force buffer in ascending element order
   std::vector<int> gather_ptr_;
   std::vector<std::size_t> gather_slot_, force_off_;
-  // tangent scatter: element colours (no two elements of a colour share a node), block positions
-  std::vector<std::vector<int>> colours_;
+  // block-sparse pattern of the tangent (node adjacency through shared patches)
   std::vector<int> pattern_ptr_, pattern_col_;
   int min_parallel_ = 4096;
   mutable std::vector<double> scratch_;

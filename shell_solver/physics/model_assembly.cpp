@@ -98,35 +98,55 @@ std::vector<ElementEnergy> ShellModel::energy_density(const double* u) const {
 }
 
 void ShellModel::tangent(const double* u, BlockSparse& K, int parts) const {
+  // Element tangents in parallel, batch by batch, into an element-owned buffer; then a serial
+  // scatter in element order: deterministic for any thread count, and one pass over the rows a
+  // batch touches (good locality for spatially ordered meshes).
   K.row_ptr = pattern_ptr_;
   K.col = pattern_col_;
   K.values.assign(9 * pattern_col_.size(), 0.0);
-  for (const std::vector<int>& colour : colours_) {
-    const int nc = static_cast<int>(colour.size());
-#pragma omp parallel if (nc >= min_parallel_ / 8)
+  const int ne = num_elements();
+  constexpr int kBatch = 1024;
+  std::vector<std::size_t> off(kBatch + 1);
+  std::vector<double> buf;
+  for (int e0 = 0; e0 < ne; e0 += kBatch) {
+    const int nb = std::min(kBatch, ne - e0);
+    off[0] = 0;
+    for (int k = 0; k < nb; ++k) {
+      const std::size_t P = element_patch_size(e0 + k);
+      off[k + 1] = off[k] + 9 * P * P;
+    }
+    buf.resize(off[nb]);
+#pragma omp parallel if (ne >= min_parallel_)
     {
-      std::vector<double> x, Ke;
+      std::vector<double> x;
 #pragma omp for schedule(static)
-      for (int c = 0; c < nc; ++c) {
-        const int e = colour[c];
+      for (int k = 0; k < nb; ++k) {
+        const int e = e0 + k;
         const int P = element_patch_size(e);
-        const int* p = element_patch(e);
         x.resize(3 * P);
-        Ke.resize(9 * P * P);
         gather_displacements(e, u, x.data());
-        element_tangent(P, element_table(e), element_reference_data(e), x.data(), Ke.data(), parts);
-        const double s = factor_[e];
-        const int n3 = 3 * P;
-        for (int a = 0; a < P; ++a) {
-          const int row = p[a];
-          const int* cb = pattern_col_.data() + pattern_ptr_[row];
-          const int* ce = pattern_col_.data() + pattern_ptr_[row + 1];
-          for (int b = 0; b < P; ++b) {
-            const int pos = static_cast<int>(std::lower_bound(cb, ce, p[b]) - pattern_col_.data());
-            double* blk = K.values.data() + 9 * static_cast<std::size_t>(pos);
-            for (int i = 0; i < 3; ++i) {
-              for (int j = 0; j < 3; ++j) blk[3 * i + j] += s * Ke[(3 * a + i) * n3 + 3 * b + j];
-            }
+        element_tangent(P, element_table(e), element_reference_data(e), x.data(),
+                        buf.data() + off[k], parts);
+      }
+    }
+    for (int k = 0; k < nb; ++k) {
+      const int e = e0 + k;
+      const int P = element_patch_size(e);
+      const int* p = element_patch(e);
+      const double* Ke = buf.data() + off[k];
+      const double s = factor_[e];
+      const int n3 = 3 * P;
+      for (int a = 0; a < P; ++a) {
+        const int row = p[a];
+        const int* cb = pattern_col_.data() + pattern_ptr_[row];
+        const int* ce = pattern_col_.data() + pattern_ptr_[row + 1];
+        for (int b = 0; b < P; ++b) {
+          const auto pos =
+              static_cast<std::size_t>(std::lower_bound(cb, ce, p[b]) - pattern_col_.data());
+          double* blk = K.values.data() + 9 * pos;
+          const double* src = Ke + (3 * a) * n3 + 3 * b;
+          for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) blk[3 * i + j] += s * src[i * n3 + j];
           }
         }
       }
