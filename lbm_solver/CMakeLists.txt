@@ -1,0 +1,22 @@
+# Lattice-Boltzmann physics library: pure kernels, no I/O (see docs/lbm.md).
+option(DFB_LBM_NATIVE "Compile the LBM kernels for the build machine's CPU (-march=native)" ON)
+
+add_library(
+  dfb_lbm_physics STATIC
+  physics/diagnostics.cpp
+  physics/free_surface.cpp
+  physics/geometry.cpp
+  physics/grains.cpp
+  physics/model.cpp
+  physics/reference.cpp
+  physics/solver.cpp
+  physics/state.cpp
+  physics/sweep_box.cpp
+  physics/sweep_general.cpp
+  physics/units.cpp
+  physics/validate.cpp)
+target_include_directories(dfb_lbm_physics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dfb_lbm_physics PUBLIC OpenMP::OpenMP_CXX PRIVATE dfb_warnings)
+if(DFB_LBM_NATIVE AND NOT DFB_SANITIZE)
+  target_compile_options(dfb_lbm_physics PRIVATE -march=native)
+endif()

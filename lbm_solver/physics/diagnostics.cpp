@@ -1,0 +1,120 @@
+#include "lbm_solver/physics/diagnostics.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace dfb::lbm {
+namespace {
+
+bool fluid(Cell c) {
+  return c == Cell::kLiquid || c == Cell::kInterface;
+}
+
+struct CellMoments {
+  double rho, u[3];
+};
+
+CellMoments cell_moments(const State& s, const LatticeModel& m, std::size_t i) {
+  const std::size_t n = s.grid.cells();
+  double f[kQ], j[3];
+  CellMoments c{};
+  for (int q = 0; q < kQ; ++q) f[q] = s.f[q * n + i];
+  moments(f, c.rho, j);
+  for (int a = 0; a < 3; ++a) c.u[a] = (j[a] + 0.5 * c.rho * m.g[a]) / c.rho;
+  return c;
+}
+
+// Liquid cells carry their density, interface cells their tracked mass.
+double cell_mass(const State& s, std::size_t i) {
+  if (s.flag[i] == Cell::kInterface) return s.mass[i];
+  const std::size_t n = s.grid.cells();
+  double r = 0;
+  for (int q = 0; q < kQ; ++q) r += s.f[q * n + i];
+  return r;
+}
+
+}  // namespace
+
+double lattice_mass(const State& s) {
+  double mass = 0;
+  for (std::size_t i = 0; i < s.grid.cells(); ++i)
+    if (fluid(s.flag[i])) mass += cell_mass(s, i);
+  return mass;
+}
+
+Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& un) {
+  Diagnostics d;
+  d.step = s.step;
+  double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax = 0;
+  for (std::size_t i = 0; i < s.grid.cells(); ++i) {
+    if (!fluid(s.flag[i])) continue;
+    const CellMoments c = cell_moments(s, m, i);
+    const double cm = cell_mass(s, i);
+    mass += cm;
+    const double u2 = c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2];
+    for (int a = 0; a < 3; ++a) p[a] += cm * c.u[a];
+    ke += 0.5 * cm * u2;
+    umax = std::max(umax, std::sqrt(u2));
+    (s.flag[i] == Cell::kLiquid ? d.liquid_cells : d.interface_cells) += 1;
+  }
+  d.fluid_mass = un.mass_to_si(mass);
+  const double vs = un.dx() / un.dt();
+  d.momentum = {un.mass_to_si(p[0]) * vs, un.mass_to_si(p[1]) * vs, un.mass_to_si(p[2]) * vs};
+  d.kinetic_energy = un.mass_to_si(ke) * vs * vs;
+  d.max_lattice_speed = umax;
+  d.outflow_mass = un.mass_to_si(s.outflow_mass);
+  d.clamp_low = s.clamp_low;
+  d.clamp_high = s.clamp_high;
+  return d;
+}
+
+std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m,
+                                           double reference_mass, const DivergenceLimits& lim) {
+  const Grid& g = s.grid;
+  const std::size_t n = g.cells();
+  auto report = [&](const std::string& crit, std::size_t i, const std::string& detail) {
+    Divergence d;
+    d.criterion = crit;
+    d.step = s.step;
+    if (i < n) {
+      d.x = int(i % g.nx);
+      d.y = int((i / g.nx) % g.ny);
+      d.z = int(i / (std::size_t(g.nx) * g.ny));
+    }
+    std::ostringstream os;
+    os << "LBM divergence at step " << s.step << ": " << crit;
+    if (i < n) os << " in cell (" << d.x << ", " << d.y << ", " << d.z << ")";
+    os << ": " << detail;
+    d.message = os.str();
+    return d;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!fluid(s.flag[i])) continue;
+    for (int q = 0; q < kQ; ++q)
+      if (!std::isfinite(s.f[q * n + i])) return report("NaN", i, "non-finite distribution");
+    if (!std::isfinite(s.mass[i])) return report("NaN", i, "non-finite mass");
+    const CellMoments c = cell_moments(s, m, i);
+    if (!(c.rho > 0)) {
+      std::ostringstream os;
+      os << "density " << c.rho << " <= 0";
+      return report("negative density", i, os.str());
+    }
+    const double sp = std::sqrt(c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2]);
+    if (sp > lim.max_lattice_speed) {
+      std::ostringstream os;
+      os << "lattice speed " << sp << " above the bound " << lim.max_lattice_speed
+         << " (reduce dt or the inflow speed)";
+      return report("lattice speed", i, os.str());
+    }
+  }
+  const double mass = lattice_mass(s) + s.outflow_mass;
+  const double drift = std::abs(mass - reference_mass) / std::max(reference_mass, 1e-300);
+  if (drift > lim.max_relative_mass_drift) {
+    std::ostringstream os;
+    os << "relative mass drift " << drift << " above " << lim.max_relative_mass_drift;
+    return report("mass drift", n, os.str());
+  }
+  return std::nullopt;
+}
+
+}  // namespace dfb::lbm

@@ -1,0 +1,47 @@
+#pragma once
+// Conservation and stability figures of a State, and divergence detection. Sums run serially in
+// cell order, so the figures are identical for any thread count.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "lbm_solver/physics/model.hpp"
+#include "lbm_solver/physics/state.hpp"
+
+namespace dfb::lbm {
+
+struct Diagnostics {
+  std::int64_t step = 0;
+  double fluid_mass = 0;      // [kg] liquid + interface cells
+  Vec3 momentum;              // [kg m/s]
+  double kinetic_energy = 0;  // [J]
+  double max_lattice_speed = 0;
+  double outflow_mass = 0;  // [kg], cumulative
+  std::uint64_t clamp_low = 0, clamp_high = 0;
+  std::int64_t liquid_cells = 0, interface_cells = 0;
+};
+
+// Velocities are the physical u = (sum f c + rho g / 2) / rho.
+Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& u);
+
+struct DivergenceLimits {
+  double max_lattice_speed = 0.35;  // ~ Mach 0.6
+  double max_relative_mass_drift = 1e-6;
+};
+
+struct Divergence {
+  std::string criterion;  // "NaN", "negative density", "lattice speed", "mass drift"
+  int x = -1, y = -1, z = -1;
+  std::int64_t step = 0;
+  std::string message;
+};
+
+// reference_mass: lattice mass at the start (outflow is added back before comparing).
+std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m,
+                                           double reference_mass, const DivergenceLimits& lim);
+
+// Lattice fluid mass: density of liquid cells plus tracked mass of interface cells.
+double lattice_mass(const State& s);
+
+}  // namespace dfb::lbm

@@ -1,0 +1,133 @@
+#include "lbm_solver/physics/free_surface.hpp"
+
+namespace dfb::lbm {
+namespace {
+
+enum Mark : std::uint8_t { kNone = 0, kToLiquid = 1, kToGas = 2, kNewInterface = 3 };
+
+struct Xyz {
+  int x, y, z;
+};
+
+Xyz coords(const Grid& g, std::size_t idx) {
+  const int x = int(idx % g.nx);
+  const std::size_t r = idx / g.nx;
+  return {x, int(r % g.ny), int(r / g.ny)};
+}
+
+template <class Fn>
+void neighbours(const Grid& g, std::size_t idx, Fn&& fn) {
+  const Xyz c = coords(g, idx);
+  for_each_neighbour(g, c.x, c.y, c.z, [&](int, std::size_t nb) { fn(nb); });
+}
+
+}  // namespace
+
+ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector<double>& rho,
+                               const LatticeModel& m, std::vector<std::uint8_t>& mark) {
+  const Grid& g = s.grid;
+  const std::size_t n = g.cells();
+  mark.assign(n, kNone);
+  ConversionCounts cnt;
+  std::vector<std::size_t> to_liquid, to_gas;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.flag[i] != Cell::kInterface) continue;
+    bool has_gas = false;
+    neighbours(g, i, [&](std::size_t nb) { has_gas = has_gas || s.flag[nb] == Cell::kGas; });
+    if (s.mass[i] > (1.0 + m.fs_kappa) * rho[i] || !has_gas) {
+      mark[i] = kToLiquid;
+      to_liquid.push_back(i);
+    } else if (s.mass[i] < -m.fs_kappa * rho[i]) {
+      mark[i] = kToGas;
+      to_gas.push_back(i);
+    }
+  }
+  // New interface cells around new liquid cells; cancel neighbouring interface->gas.
+  std::vector<std::size_t> fresh;
+  for (std::size_t i : to_liquid) {
+    neighbours(g, i, [&](std::size_t nb) {
+      if (s.flag[nb] == Cell::kGas && mark[nb] != kNewInterface) {
+        mark[nb] = kNewInterface;
+        fresh.push_back(nb);
+      } else if (mark[nb] == kToGas) {
+        mark[nb] = kNone;
+      }
+    });
+  }
+  for (std::size_t i : fresh) {
+    double rs = 0, us[3] = {0, 0, 0};
+    int cnt_nb = 0;
+    neighbours(g, i, [&](std::size_t nb) {
+      const Cell c = s.flag[nb];
+      if ((c != Cell::kLiquid && c != Cell::kInterface) || mark[nb] == kNewInterface) return;
+      double fc[kQ], r, j[3];
+      for (int q = 0; q < kQ; ++q) fc[q] = s.f[q * n + nb];
+      moments(fc, r, j);
+      rs += r;
+      for (int a = 0; a < 3; ++a) us[a] += j[a] / r;
+      ++cnt_nb;
+    });
+    const double r = cnt_nb ? rs / cnt_nb : m.gas_density;
+    const double u[3] = {cnt_nb ? us[0] / cnt_nb : 0.0, cnt_nb ? us[1] / cnt_nb : 0.0,
+                         cnt_nb ? us[2] / cnt_nb : 0.0};
+    double feq[kQ];
+    equilibrium(r, u, feq);
+    for (int q = 0; q < kQ; ++q) s.f[q * n + i] = feq[q];
+    s.flag[i] = Cell::kInterface;
+    s.mass[i] = 0.0;
+    rho[i] = r;
+    ++cnt.new_interface;
+  }
+  // Liquid neighbours of new gas cells become interface cells.
+  for (std::size_t i : to_gas) {
+    if (mark[i] != kToGas) continue;
+    neighbours(g, i, [&](std::size_t nb) {
+      if (s.flag[nb] == Cell::kLiquid && mark[nb] == kNone) s.flag[nb] = Cell::kInterface;
+    });
+  }
+  auto recipients = [&](std::size_t i, std::size_t* out) {
+    int k = 0;
+    neighbours(g, i, [&](std::size_t nb) {
+      if (s.flag[nb] == Cell::kInterface && (mark[nb] == kNone || mark[nb] == kNewInterface))
+        out[k++] = nb;
+    });
+    return k;
+  };
+  std::size_t rec[kQ];
+  for (std::size_t i : to_gas) {  // isolated cells keep their mass and stay interface
+    if (mark[i] == kToGas && recipients(i, rec) == 0) {
+      mark[i] = kNone;
+      ++cnt.isolated_kept;
+    }
+  }
+  for (std::size_t i : to_liquid) {
+    const double excess = s.mass[i] - rho[i];
+    const int k = recipients(i, rec);
+    s.flag[i] = Cell::kLiquid;
+    if (k > 0) {
+      for (int r = 0; r < k; ++r) s.mass[rec[r]] += excess / k;
+      s.mass[i] = rho[i];
+    } else {
+      for (int q = 0; q < kQ; ++q) s.f[q * n + i] += kW[q] * excess;
+      rho[i] += excess;  // mass stays m = new density
+    }
+    s.fill[i] = 1.0;
+    ++cnt.to_liquid;
+  }
+  for (std::size_t i : to_gas) {
+    if (mark[i] != kToGas) continue;
+    const int k = recipients(i, rec);
+    for (int r = 0; r < k; ++r) s.mass[rec[r]] += s.mass[i] / k;
+    s.flag[i] = Cell::kGas;
+    s.mass[i] = 0.0;
+    s.fill[i] = 0.0;
+    for (int q = 0; q < kQ; ++q) s.f[q * n + i] = other[q * n + i] = 0.0;
+    ++cnt.to_gas;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.flag[i] == Cell::kInterface) s.fill[i] = s.mass[i] / rho[i];
+  }
+  return cnt;
+}
+
+}  // namespace dfb::lbm

@@ -1,0 +1,52 @@
+#pragma once
+// Free-surface cell conversions after a sweep (Koerner et al. 2005, Thuerey 2007), serial and
+// in index order so the result is deterministic.
+//   interface -> liquid  if mass > (1 + kappa) rho, or the cell has no gas neighbour;
+//   interface -> gas     if mass < -kappa rho.
+// Gas neighbours of new liquid cells become interface cells (f = equilibrium of the neighbours'
+// mean density and velocity, mass 0); liquid neighbours of new gas cells become interface cells
+// (mass = density). A pending interface->gas conversion next to a new liquid cell is cancelled.
+// The excess mass (m - rho for new liquid, m for new gas) is shared equally among the
+// neighbouring interface cells that do not convert. Without such a neighbour a new liquid cell
+// keeps its excess in its own distributions (f += w excess), and a new gas cell is not converted
+// (an isolated cell keeps its mass). Mass is therefore conserved to round-off.
+//
+// Pre:  s.f holds the post-sweep distributions, other the previous buffer, rho the densities
+//       the sweep computed for every liquid and interface cell.
+// Post: flags, mass and fill consistent (no liquid cell touches a gas cell); f of every gas cell
+//       is zero in both buffers.
+
+#include <cstdint>
+#include <vector>
+
+#include "lbm_solver/physics/model.hpp"
+#include "lbm_solver/physics/state.hpp"
+
+namespace dfb::lbm {
+
+struct ConversionCounts {
+  std::int64_t to_liquid = 0, to_gas = 0, new_interface = 0, isolated_kept = 0;
+};
+
+ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector<double>& rho,
+                               const LatticeModel& m, std::vector<std::uint8_t>& mark);
+
+// Neighbours of cell (x,y,z) in the 18 non-rest directions, honouring periodicity; faces that
+// are not periodic have no neighbour beyond them. fn(q, neighbour_index).
+template <class Fn>
+void for_each_neighbour(const Grid& g, int x, int y, int z, Fn&& fn) {
+  for (int q = 1; q < kQ; ++q) {
+    int c[3] = {x + kC[q][0], y + kC[q][1], z + kC[q][2]};
+    const int n[3] = {g.nx, g.ny, g.nz};
+    bool ok = true;
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] < 0 || c[a] >= n[a]) {
+        if (!g.periodic[a]) ok = false;
+        c[a] = (c[a] + n[a]) % n[a];
+      }
+    }
+    if (ok) fn(q, g.index(c[0], c[1], c[2]));
+  }
+}
+
+}  // namespace dfb::lbm

@@ -1,0 +1,48 @@
+#pragma once
+// Immersed grains (simplified IBM of the paper): every cell whose centre lies inside a grain is
+// forced towards the grain's rigid-body velocity v + omega x r with p = rho (u_g - u_f) (lattice
+// force density on the fluid) and relaxed with grain_tau; the grain receives -sum p and
+// torque sum r x (-p). See docs/lbm.md for why this sign, not the paper's printed one.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lbm_solver/physics/lattice.hpp"
+#include "lbm_solver/physics/state.hpp"
+#include "lbm_solver/physics/units.hpp"
+
+namespace dfb::lbm {
+
+// Grain state at a window start, SI.
+struct GrainState {
+  std::int64_t id = 0;
+  double radius = 0;      // [m]
+  Vec3 position;          // centre [m]
+  Vec3 velocity;          // [m/s]
+  Vec3 angular_velocity;  // [rad/s]
+};
+
+// Hydrodynamic load on one grain, SI, averaged over the steps of a window.
+struct GrainLoad {
+  std::int64_t id = 0;
+  Vec3 force;   // [N]
+  Vec3 torque;  // [N m] about the grain centre
+};
+
+// Cells covered by grains: per cell a slot (or -1); per slot its grain, lever arm and velocity.
+struct GrainMap {
+  std::vector<std::int32_t> slot_of_cell;  // size cells
+  std::vector<std::size_t> cell;           // per slot, increasing cell index
+  std::vector<std::int32_t> grain;         // per slot: index into the grain list
+  std::vector<Vec3> arm;                   // per slot: cell centre - grain centre [m]
+  std::vector<Vec3> velocity;              // per slot: rigid-body velocity, lattice units
+};
+
+// Validates every grain (finite values, radius > 0, unique ids) and voxelizes: a cell belongs to
+// the grain whose centre is nearest among those containing the cell centre. Wall cells are
+// skipped. Throws std::invalid_argument naming the grain id and the bad field.
+GrainMap map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
+                    std::span<const GrainState> grains);
+
+}  // namespace dfb::lbm

@@ -1,0 +1,128 @@
+#include "lbm_solver/physics/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "lbm_solver/physics/free_surface.hpp"
+#include "lbm_solver/physics/sweep_box.hpp"
+
+namespace dfb::lbm {
+
+Solver::Solver(State initial, const ModelSpec& spec)
+    : state_(std::move(initial)), units_(spec.units), model_(make_lattice_model(spec)) {
+  validate(state_.grid);
+  if (std::abs(state_.grid.dx - units_.dx()) > 1e-12 * units_.dx())
+    throw std::invalid_argument("grid.dx differs from units.dx; build both from the same dx");
+  const std::size_t n = state_.grid.cells();
+  if (state_.f.size() != kQ * n || state_.flag.size() != n || state_.mass.size() != n ||
+      state_.fill.size() != n || state_.wall_tag.size() != n)
+    throw std::invalid_argument("state arrays do not match the grid size");
+  other_ = state_.f;
+  rho_.assign(n, 1.0);
+  row_outflow_.assign(std::size_t(state_.grid.ny) * state_.grid.nz, 0.0);
+  refresh_features();
+  reference_mass_ = lattice_mass(state_) + state_.outflow_mass;
+}
+
+void Solver::refresh_features() {
+  const auto& fl = state_.flag;
+  features_.free_surface = std::any_of(
+      fl.begin(), fl.end(), [](Cell c) { return c == Cell::kGas || c == Cell::kInterface; });
+  features_.rheology = model_.rheology.kind != RheologyKind::kNewtonian;
+  features_.grains = !map_.cell.empty();
+  const Grid& g = state_.grid;
+  const bool all_liquid =
+      std::all_of(fl.begin(), fl.end(), [](Cell c) { return c == Cell::kLiquid; });
+  plain_box_ = all_liquid && g.periodic[0] && g.periodic[1] && g.periodic[2] &&
+               !features_.rheology && !features_.grains;
+}
+
+Kernel Solver::kernel() const {
+  return plain_box_ ? Kernel::kPlainBox : Kernel::kGeneral;
+}
+
+void Solver::restore(const State& s) {
+  if (s.grid.nx != state_.grid.nx || s.grid.ny != state_.grid.ny || s.grid.nz != state_.grid.nz)
+    throw std::invalid_argument("restore: state grid differs from the solver grid");
+  state_ = s;
+  other_ = state_.f;
+  refresh_features();
+}
+
+void Solver::set_grains(std::span<const GrainState> grains) {
+  grains_.assign(grains.begin(), grains.end());
+  map_ = map_grains(state_.grid, state_.flag, units_, grains);
+  slot_force_.assign(map_.cell.size(), Vec3{});
+  force_sum_.assign(grains_.size(), Vec3{});
+  torque_sum_.assign(grains_.size(), Vec3{});
+  window_steps_ = 0;
+  refresh_features();
+}
+
+void Solver::advance(int steps) {
+  if (steps < 0) throw std::invalid_argument("advance: steps must be >= 0");
+  for (int i = 0; i < steps; ++i) step();
+}
+
+void Solver::step() {
+  if (plain_box_) {
+    sweep_box(state_.grid, model_, state_.f.data(), other_.data());
+    state_.f.swap(other_);
+    ++state_.step;
+    return;
+  }
+  std::fill(slot_force_.begin(), slot_force_.end(), Vec3{});
+  SweepInput in;
+  in.grid = &state_.grid;
+  in.model = &model_;
+  in.fin = state_.f.data();
+  in.fout = other_.data();
+  in.flag = state_.flag.data();
+  in.wall_tag = state_.wall_tag.data();
+  in.wall_velocity = state_.wall_velocity.data();
+  in.mass = state_.mass.data();
+  in.fill = state_.fill.data();
+  in.rho_out = rho_.data();
+  in.grain_slot = map_.slot_of_cell.empty() ? nullptr : map_.slot_of_cell.data();
+  in.slot_velocity = map_.velocity.data();
+  in.slot_force = slot_force_.data();
+  in.row_outflow = row_outflow_.data();
+  sweep_general(in, features_);
+  state_.f.swap(other_);
+  for (double r : row_outflow_) state_.outflow_mass += r;
+  state_.clamp_low += in.clamp_low;
+  state_.clamp_high += in.clamp_high;
+  if (features_.free_surface) convert_cells(state_, other_, rho_, model_, mark_);
+  if (features_.grains) {
+    for (std::size_t k = 0; k < map_.cell.size(); ++k) {
+      const Vec3 p = slot_force_[k];
+      const Vec3 fg{-units_.force_to_si(p.x), -units_.force_to_si(p.y), -units_.force_to_si(p.z)};
+      const Vec3 r = map_.arm[k];
+      Vec3& fs = force_sum_[map_.grain[k]];
+      Vec3& ts = torque_sum_[map_.grain[k]];
+      fs = {fs.x + fg.x, fs.y + fg.y, fs.z + fg.z};
+      ts = {ts.x + r.y * fg.z - r.z * fg.y, ts.y + r.z * fg.x - r.x * fg.z,
+            ts.z + r.x * fg.y - r.y * fg.x};
+    }
+    ++window_steps_;
+  }
+  ++state_.step;
+}
+
+std::vector<GrainLoad> Solver::window_loads() const {
+  std::vector<GrainLoad> out(grains_.size());
+  const double inv = window_steps_ > 0 ? 1.0 / double(window_steps_) : 0.0;
+  for (std::size_t i = 0; i < grains_.size(); ++i) {
+    out[i].id = grains_[i].id;
+    out[i].force = {force_sum_[i].x * inv, force_sum_[i].y * inv, force_sum_[i].z * inv};
+    out[i].torque = {torque_sum_[i].x * inv, torque_sum_[i].y * inv, torque_sum_[i].z * inv};
+  }
+  return out;
+}
+
+std::optional<Divergence> Solver::check(const DivergenceLimits& lim) const {
+  return check_divergence(state_, model_, reference_mass_, lim);
+}
+
+}  // namespace dfb::lbm

@@ -1,0 +1,70 @@
+#pragma once
+// The time loop of the LBM physics: owns a State, the lattice model and scratch buffers, picks
+// the cheapest kernel the scene allows and accumulates the grain loads of a coupling window.
+// No I/O, no clock: a driver calls set_grains() at a window start, advance(steps), then reads
+// window_loads() and diagnostics().
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "lbm_solver/physics/diagnostics.hpp"
+#include "lbm_solver/physics/grains.hpp"
+#include "lbm_solver/physics/model.hpp"
+#include "lbm_solver/physics/state.hpp"
+#include "lbm_solver/physics/sweep_general.hpp"
+
+namespace dfb::lbm {
+
+enum class Kernel { kPlainBox, kGeneral };
+
+class Solver {
+ public:
+  // initial: fluid set up with the functions of geometry.hpp (finalize_fluid called).
+  // Throws std::invalid_argument for invalid parameters or a grid/units mismatch.
+  Solver(State initial, const ModelSpec& spec);
+
+  const State& state() const { return state_; }
+  // Replace the whole state (restart). The continuation is bit-identical to the run that
+  // produced `s`, provided the same grains are set for the current window.
+  void restore(const State& s);
+
+  const LatticeModel& model() const { return model_; }
+  const Units& units() const { return units_; }
+  Kernel kernel() const;
+  SweepFeatures features() const { return features_; }
+
+  // Grains for the next window (SI); replaces the previous set and resets the load averages.
+  // Positions stay fixed within the window; the rigid-body velocity field v + w x r is imposed.
+  void set_grains(std::span<const GrainState> grains);
+  void advance(int steps);
+  // Per grain (in set_grains order): force and torque on the grain [N, N m], averaged over the
+  // steps advanced since set_grains (zero if none).
+  std::vector<GrainLoad> window_loads() const;
+  std::int64_t steps_in_window() const { return window_steps_; }
+
+  Diagnostics diagnostics() const { return diagnose(state_, model_, units_); }
+  std::optional<Divergence> check(const DivergenceLimits& lim = {}) const;
+  double reference_mass() const { return reference_mass_; }
+
+ private:
+  void step();
+  void refresh_features();
+
+  State state_;
+  Units units_;
+  LatticeModel model_;
+  SweepFeatures features_;
+  bool plain_box_ = false;
+  std::vector<double> other_, rho_, row_outflow_;
+  std::vector<std::uint8_t> mark_;
+  std::vector<GrainState> grains_;
+  GrainMap map_;
+  std::vector<Vec3> slot_force_;
+  std::vector<Vec3> force_sum_, torque_sum_;
+  std::int64_t window_steps_ = 0;
+  double reference_mass_ = 0;
+};
+
+}  // namespace dfb::lbm

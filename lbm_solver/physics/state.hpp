@@ -1,0 +1,58 @@
+#pragma once
+// Lattice geometry and the complete solver state as plain arrays. A driver may read and write
+// every array (checkpoint/restore); continuing from a restored State is bit-identical to an
+// uninterrupted run (tests/lbm/test_restart.cpp).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "lbm_solver/physics/lattice.hpp"
+
+namespace dfb::lbm {
+
+enum class Cell : std::uint8_t { kGas = 0, kLiquid = 1, kInterface = 2, kWall = 3, kOutflow = 4 };
+
+// Regular grid. Cell (x,y,z) has its centre at origin + (x+1/2, y+1/2, z+1/2) * dx [m].
+// A non-periodic face behaves as a resting no-slip wall unless cells there are flagged otherwise.
+struct Grid {
+  int nx = 1, ny = 1, nz = 1;
+  double dx = 1.0;
+  Vec3 origin;
+  bool periodic[3] = {false, false, false};
+
+  std::size_t cells() const { return std::size_t(nx) * ny * nz; }
+  std::size_t index(int x, int y, int z) const {
+    return std::size_t(x) + std::size_t(nx) * (std::size_t(y) + std::size_t(ny) * z);
+  }
+  Vec3 centre(int x, int y, int z) const {
+    return {origin.x + (x + 0.5) * dx, origin.y + (y + 0.5) * dx, origin.z + (z + 0.5) * dx};
+  }
+};
+
+// Throws std::invalid_argument unless all sizes are >= 1 and dx > 0.
+void validate(const Grid& g);
+
+struct State {
+  Grid grid;
+  // Post-collision distributions, structure of arrays: f[q * cells + index]. Cells that are
+  // neither liquid nor interface hold zeros.
+  std::vector<double> f;
+  std::vector<Cell> flag;
+  // Fluid mass per cell (lattice units): density for liquid, tracked mass for interface, else 0.
+  std::vector<double> mass;
+  // Fill level mass/density: 1 liquid, (0,1) interface (may overshoot by fs_kappa), 0 otherwise.
+  std::vector<double> fill;
+  // Wall cells: index into wall_velocity (lattice units); tag 0 is a resting wall.
+  std::vector<std::uint8_t> wall_tag;
+  std::vector<Vec3> wall_velocity{Vec3{}};
+  std::int64_t step = 0;
+  double outflow_mass = 0.0;  // lattice mass that left through outflow cells, cumulative
+  std::uint64_t clamp_low = 0, clamp_high = 0;  // cumulative tau clamp counts
+
+  // All cells gas, f zero.
+  explicit State(const Grid& g);
+  State() = default;
+};
+
+}  // namespace dfb::lbm

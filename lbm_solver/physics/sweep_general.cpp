@@ -1,0 +1,185 @@
+#include "lbm_solver/physics/sweep_general.hpp"
+
+#include <vector>
+
+#include "lbm_solver/physics/rheology.hpp"
+
+namespace dfb::lbm {
+namespace {
+
+// Neighbour coordinate along one axis for offset d in {-1,0,1}, or -1 outside a closed face.
+std::vector<int> axis_table(int n, bool periodic) {
+  std::vector<int> t(3 * std::size_t(n));
+  for (int d = -1; d <= 1; ++d) {
+    for (int i = 0; i < n; ++i) {
+      int j = i + d;
+      if (j < 0 || j >= n) j = periodic ? (j + n) % n : -1;
+      t[std::size_t(d + 1) * n + i] = j;
+    }
+  }
+  return t;
+}
+
+inline bool is_fluid(Cell c) {
+  return c == Cell::kLiquid || c == Cell::kInterface;
+}
+
+template <bool kFs, bool kGrains, bool kRheo, bool kTrt>
+void sweep_impl(SweepInput& in) {
+  const Grid& g = *in.grid;
+  const LatticeModel& m = *in.model;
+  const int nx = g.nx, ny = g.ny, nz = g.nz;
+  const std::size_t n = g.cells();
+  const auto tx = axis_table(nx, g.periodic[0]);
+  const auto ty = axis_table(ny, g.periodic[1]);
+  const auto tz = axis_table(nz, g.periodic[2]);
+  const double* fin = in.fin;
+  double* fout = in.fout;
+  std::uint64_t low = 0, high = 0;
+#pragma omp parallel for collapse(2) schedule(static) reduction(+ : low, high)
+  for (int z = 0; z < nz; ++z) {
+    for (int y = 0; y < ny; ++y) {
+      double outflow = 0.0;
+      for (int x = 0; x < nx; ++x) {
+        const std::size_t idx = g.index(x, y, z);
+        const Cell self = in.flag[idx];
+        if (!is_fluid(self)) continue;
+        const bool interface = kFs && self == Cell::kInterface;
+        double f[kQ];
+        double dm = 0.0;
+        bool gas_dir[kQ] = {};
+        bool any_gas = false;
+        for (int q = 0; q < kQ; ++q) {
+          const int o = opposite(q);
+          const int sx = tx[std::size_t(1 - kC[q][0]) * nx + x];
+          const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
+          const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
+          const double out_q = fin[o * n + idx];  // leaves towards the source cell
+          if (sx < 0 || sy < 0 || sz < 0) {
+            f[q] = out_q;
+            continue;
+          }
+          const std::size_t nb = g.index(sx, sy, sz);
+          const Cell c = in.flag[nb];
+          if (c == Cell::kWall) {
+            const Vec3 uw = in.wall_velocity[in.wall_tag[nb]];
+            const double cu = kC[q][0] * uw.x + kC[q][1] * uw.y + kC[q][2] * uw.z;
+            // rho_w approximated by 1: the correction is O(u_w Ma^2) smaller than the term.
+            f[q] = out_q + 6.0 * kW[q] * cu;
+          } else if (c == Cell::kOutflow) {
+            f[q] = fin[q * n + idx];  // zero gradient
+            const double w = interface ? in.fill[idx] : 1.0;
+            outflow += w * (out_q - f[q]);
+            if (interface) dm += w * (f[q] - out_q);
+          } else if (c == Cell::kGas) {
+            if constexpr (kFs) {
+              gas_dir[q] = true;
+              any_gas = true;
+            } else {
+              f[q] = out_q;  // without free surface a gas cell acts as a wall
+            }
+          } else {
+            f[q] = fin[q * n + nb];
+            if (interface) {
+              const double ex = f[q] - out_q;
+              dm += (c == Cell::kLiquid) ? ex : ex * 0.5 * (in.fill[idx] + in.fill[nb]);
+            }
+          }
+        }
+        if (kFs && any_gas) {
+          // Gas side: f_q = feq_q(rho_G, u) + feq_opp(rho_G, u) - f_opp(x), u the cell's velocity.
+          double r0, j0[3];
+          double own[kQ];
+          for (int q = 0; q < kQ; ++q) own[q] = fin[q * n + idx];
+          moments(own, r0, j0);
+          const double u0[3] = {j0[0] / r0, j0[1] / r0, j0[2] / r0};
+          for (int q = 0; q < kQ; ++q) {
+            if (!gas_dir[q]) continue;
+            const int o = opposite(q);
+            f[q] =
+                equilibrium_q(q, m.gas_density, u0) + equilibrium_q(o, m.gas_density, u0) - own[o];
+          }
+        }
+        double rho, j[3];
+        moments(f, rho, j);
+        double F[3] = {rho * m.g[0], rho * m.g[1], rho * m.g[2]};
+        double tau = m.tau0;
+        if constexpr (kGrains) {
+          const std::int32_t s = in.grain_slot[idx];
+          if (s >= 0) {
+            // p = rho (u_g - u_f): relaxes the fluid towards the grain (docs/lbm.md, IBM sign).
+            const Vec3 ug = in.slot_velocity[s];
+            const double p[3] = {rho * ug.x - (j[0] + 0.5 * F[0]), rho * ug.y - (j[1] + 0.5 * F[1]),
+                                 rho * ug.z - (j[2] + 0.5 * F[2])};
+            in.slot_force[s] = {p[0], p[1], p[2]};
+            F[0] += p[0];
+            F[1] += p[1];
+            F[2] += p[2];
+            tau = m.grain_tau;
+          }
+        }
+        const double u[3] = {(j[0] + 0.5 * F[0]) / rho, (j[1] + 0.5 * F[1]) / rho,
+                             (j[2] + 0.5 * F[2]) / rho};
+        double feq[kQ], s[kQ];
+        equilibrium(rho, u, feq);
+        if constexpr (kRheo) {
+          const bool in_grain = kGrains && in.grain_slot[idx] >= 0;
+          if (!in_grain) {
+            tau = rheology_tau(m.rheology, strain_flux(f, feq, u, F), rho);
+            if (tau < m.tau_min) {
+              tau = m.tau_min;
+              ++low;
+            } else if (tau > m.tau_max) {
+              tau = m.tau_max;
+              ++high;
+            }
+          }
+        }
+        guo_source(u, F, s);
+        const double omega = 1.0 / tau;
+        if constexpr (kTrt) {
+          relax_trt(f, feq, s, omega, trt_omega_minus(omega, m.trt_magic));
+        } else {
+          relax_bgk(f, feq, s, omega);
+        }
+        for (int q = 0; q < kQ; ++q) fout[q * n + idx] = f[q];
+        if (kFs) {
+          in.rho_out[idx] = rho;
+          in.mass[idx] = interface ? in.mass[idx] + dm : rho;
+        }
+      }
+      if (in.row_outflow) in.row_outflow[std::size_t(y) + std::size_t(ny) * z] = outflow;
+    }
+  }
+  in.clamp_low = low;
+  in.clamp_high = high;
+}
+
+template <bool kFs, bool kGrains, bool kRheo>
+void dispatch_trt(SweepInput& in) {
+  if (in.model->collision == Collision::kTrt) {
+    sweep_impl<kFs, kGrains, kRheo, true>(in);
+  } else {
+    sweep_impl<kFs, kGrains, kRheo, false>(in);
+  }
+}
+
+template <bool kFs, bool kGrains>
+void dispatch_rheo(SweepInput& in, bool rheo) {
+  rheo ? dispatch_trt<kFs, kGrains, true>(in) : dispatch_trt<kFs, kGrains, false>(in);
+}
+
+template <bool kFs>
+void dispatch_grains(SweepInput& in, const SweepFeatures& ft) {
+  ft.grains ? dispatch_rheo<kFs, true>(in, ft.rheology)
+            : dispatch_rheo<kFs, false>(in, ft.rheology);
+}
+
+}  // namespace
+
+void sweep_general(SweepInput& in, const SweepFeatures& features) {
+  features.free_surface ? dispatch_grains<true>(in, features)
+                        : dispatch_grains<false>(in, features);
+}
+
+}  // namespace dfb::lbm
