@@ -20,7 +20,8 @@ CellMoments cell_moments(const State& s, const LatticeModel& m, std::size_t i) {
   CellMoments c{};
   for (int q = 0; q < kQ; ++q) f[q] = s.f[q * n + i];
   moments(f, c.rho, j);
-  for (int a = 0; a < 3; ++a) c.u[a] = (j[a] + 0.5 * c.rho * m.g[a]) / c.rho;
+  // f is post-collision: j_post = j_pre + F, and u = (j_pre + F/2)/rho = (j_post - F/2)/rho.
+  for (int a = 0; a < 3; ++a) c.u[a] = (j[a] - 0.5 * c.rho * m.g[a]) / c.rho;
   return c;
 }
 

@@ -22,7 +22,8 @@ struct Diagnostics {
   std::int64_t liquid_cells = 0, interface_cells = 0;
 };
 
-// Velocities are the physical u = (sum f c + rho g / 2) / rho.
+// Velocities are the physical u = (sum f c - rho g / 2) / rho of the stored post-collision f
+// (grain forcing is not subtracted, so inside grains this is approximate).
 Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& u);
 
 struct DivergenceLimits {

@@ -64,7 +64,7 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
       for (int q = 0; q < kQ; ++q) fc[q] = s.f[q * n + nb];
       moments(fc, r, j);
       rs += r;
-      for (int a = 0; a < 3; ++a) us[a] += j[a] / r;
+      for (int a = 0; a < 3; ++a) us[a] += j[a] / r - 0.5 * m.g[a];  // post-collision f
       ++cnt_nb;
     });
     const double r = cnt_nb ? rs / cnt_nb : m.gas_density;

@@ -21,6 +21,8 @@ Solver::Solver(State initial, const ModelSpec& spec)
   other_ = state_.f;
   rho_.assign(n, 1.0);
   row_outflow_.assign(std::size_t(state_.grid.ny) * state_.grid.nz, 0.0);
+  const int dims[3] = {state_.grid.nx, state_.grid.ny, state_.grid.nz};
+  for (int a = 0; a < 3; ++a) axis_[a] = axis_table(dims[a], state_.grid.periodic[a]);
   refresh_features();
   reference_mass_ = lattice_mass(state_) + state_.outflow_mass;
 }
@@ -88,6 +90,7 @@ void Solver::step() {
   in.slot_velocity = map_.velocity.data();
   in.slot_force = slot_force_.data();
   in.row_outflow = row_outflow_.data();
+  for (int a = 0; a < 3; ++a) in.axis[a] = &axis_[a];
   sweep_general(in, features_);
   state_.f.swap(other_);
   for (double r : row_outflow_) state_.outflow_mass += r;

@@ -58,6 +58,7 @@ class Solver {
   SweepFeatures features_;
   bool plain_box_ = false;
   std::vector<double> other_, rho_, row_outflow_;
+  std::vector<int> axis_[3];
   std::vector<std::uint8_t> mark_;
   std::vector<GrainState> grains_;
   GrainMap map_;

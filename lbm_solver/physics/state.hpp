@@ -11,6 +11,9 @@
 
 namespace dfb::lbm {
 
+// Grids smaller than this run their sweeps on one thread: forking costs more than it saves.
+inline constexpr std::size_t kParallelMin = 16384;
+
 enum class Cell : std::uint8_t { kGas = 0, kLiquid = 1, kInterface = 2, kWall = 3, kOutflow = 4 };
 
 // Regular grid. Cell (x,y,z) has its centre at origin + (x+1/2, y+1/2, z+1/2) * dx [m].

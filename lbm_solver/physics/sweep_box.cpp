@@ -125,7 +125,7 @@ template <bool kTrt>
 void sweep_impl(const Grid& g, const Relaxation& r, const double* fin, double* fout) {
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   const std::size_t n = g.cells();
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (n >= kParallelMin)
   for (int z = 0; z < nz; ++z) {
     for (int y = 0; y < ny; ++y) {
       const double* src[kQ];

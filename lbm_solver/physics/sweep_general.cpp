@@ -5,20 +5,8 @@
 #include "lbm_solver/physics/rheology.hpp"
 
 namespace dfb::lbm {
-namespace {
 
-// Neighbour coordinate along one axis for offset d in {-1,0,1}, or -1 outside a closed face.
-std::vector<int> axis_table(int n, bool periodic) {
-  std::vector<int> t(3 * std::size_t(n));
-  for (int d = -1; d <= 1; ++d) {
-    for (int i = 0; i < n; ++i) {
-      int j = i + d;
-      if (j < 0 || j >= n) j = periodic ? (j + n) % n : -1;
-      t[std::size_t(d + 1) * n + i] = j;
-    }
-  }
-  return t;
-}
+namespace {
 
 inline bool is_fluid(Cell c) {
   return c == Cell::kLiquid || c == Cell::kInterface;
@@ -30,13 +18,22 @@ void sweep_impl(SweepInput& in) {
   const LatticeModel& m = *in.model;
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   const std::size_t n = g.cells();
-  const auto tx = axis_table(nx, g.periodic[0]);
-  const auto ty = axis_table(ny, g.periodic[1]);
-  const auto tz = axis_table(nz, g.periodic[2]);
+  std::vector<int> own[3];
+  const int* tab[3];
+  const int dims[3] = {nx, ny, nz};
+  for (int a = 0; a < 3; ++a) {
+    if (in.axis[a]) {
+      tab[a] = in.axis[a]->data();
+    } else {
+      own[a] = axis_table(dims[a], g.periodic[a]);
+      tab[a] = own[a].data();
+    }
+  }
+  const int *tx = tab[0], *ty = tab[1], *tz = tab[2];
   const double* fin = in.fin;
   double* fout = in.fout;
   std::uint64_t low = 0, high = 0;
-#pragma omp parallel for collapse(2) schedule(static) reduction(+ : low, high)
+#pragma omp parallel for collapse(2) schedule(static) reduction(+ : low, high) if (n >= kParallelMin)
   for (int z = 0; z < nz; ++z) {
     for (int y = 0; y < ny; ++y) {
       double outflow = 0.0;
@@ -89,15 +86,16 @@ void sweep_impl(SweepInput& in) {
         if (kFs && any_gas) {
           // Gas side: f_q = feq_q(rho_G, u) + feq_opp(rho_G, u) - f_opp(x), u the cell's velocity.
           double r0, j0[3];
-          double own[kQ];
-          for (int q = 0; q < kQ; ++q) own[q] = fin[q * n + idx];
-          moments(own, r0, j0);
-          const double u0[3] = {j0[0] / r0, j0[1] / r0, j0[2] / r0};
+          double fo[kQ];
+          for (int q = 0; q < kQ; ++q) fo[q] = fin[q * n + idx];
+          moments(fo, r0, j0);
+          const double u0[3] = {j0[0] / r0 - 0.5 * m.g[0], j0[1] / r0 - 0.5 * m.g[1],
+                                j0[2] / r0 - 0.5 * m.g[2]};
           for (int q = 0; q < kQ; ++q) {
             if (!gas_dir[q]) continue;
             const int o = opposite(q);
             f[q] =
-                equilibrium_q(q, m.gas_density, u0) + equilibrium_q(o, m.gas_density, u0) - own[o];
+                equilibrium_q(q, m.gas_density, u0) + equilibrium_q(o, m.gas_density, u0) - fo[o];
           }
         }
         double rho, j[3];
@@ -176,6 +174,18 @@ void dispatch_grains(SweepInput& in, const SweepFeatures& ft) {
 }
 
 }  // namespace
+
+std::vector<int> axis_table(int n, bool periodic) {
+  std::vector<int> t(3 * std::size_t(n));
+  for (int d = -1; d <= 1; ++d) {
+    for (int i = 0; i < n; ++i) {
+      int j = i + d;
+      if (j < 0 || j >= n) j = periodic ? (j + n) % n : -1;
+      t[std::size_t(d + 1) * n + i] = j;
+    }
+  }
+  return t;
+}
 
 void sweep_general(SweepInput& in, const SweepFeatures& features) {
   features.free_surface ? dispatch_grains<true>(in, features)

@@ -12,6 +12,7 @@
 //       The result does not depend on the number of threads.
 
 #include <cstdint>
+#include <vector>
 
 #include "lbm_solver/physics/model.hpp"
 #include "lbm_solver/physics/state.hpp"
@@ -32,16 +33,22 @@ struct SweepInput {
   const Cell* flag = nullptr;
   const std::uint8_t* wall_tag = nullptr;
   const Vec3* wall_velocity = nullptr;
-  double* mass = nullptr;                       // free surface and liquid mass, updated in place
-  const double* fill = nullptr;                 // fill levels of the previous step (read only)
-  double* rho_out = nullptr;                    // size cells
-  const std::int32_t* grain_slot = nullptr;     // per cell: slot index or -1 (grains only)
-  const Vec3* slot_velocity = nullptr;          // rigid-body velocity at each slot's cell (lattice)
-  Vec3* slot_force = nullptr;                   // out: IBM force density on the fluid per slot
-  double* row_outflow = nullptr;                // size ny*nz
+  double* mass = nullptr;                    // free surface and liquid mass, updated in place
+  const double* fill = nullptr;              // fill levels of the previous step (read only)
+  double* rho_out = nullptr;                 // size cells
+  const std::int32_t* grain_slot = nullptr;  // per cell: slot index or -1 (grains only)
+  const Vec3* slot_velocity = nullptr;       // rigid-body velocity at each slot's cell (lattice)
+  Vec3* slot_force = nullptr;                // out: IBM force density on the fluid per slot
+  double* row_outflow = nullptr;             // size ny*nz
+  // Optional neighbour tables from make_axis_tables() (built per call when null).
+  const std::vector<int>* axis[3] = {nullptr, nullptr, nullptr};
   std::uint64_t clamp_low = 0, clamp_high = 0;  // out: counts this sweep
 };
 
 void sweep_general(SweepInput& in, const SweepFeatures& features);
+
+// Neighbour coordinate along one axis of n cells for offset d in {-1,0,1} at entry
+// (d+1)*n + i, or -1 beyond a closed face.
+std::vector<int> axis_table(int n, bool periodic);
 
 }  // namespace dfb::lbm

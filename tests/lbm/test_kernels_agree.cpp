@@ -1,0 +1,159 @@
+// The optimized kernels against the plain reference twin (reference.cpp), and against each
+// other. Tolerance 1e-13: the kernels evaluate the same formulas in a different order, so they
+// agree to a few ulps per step on O(1) distributions.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "lbm_solver/physics/reference.hpp"
+#include "lbm_solver/physics/sweep_box.hpp"
+#include "scenes.hpp"
+
+using namespace dfb::lbm;
+using namespace dfb::lbm::test;
+
+namespace {
+
+// Deterministic non-trivial flow: equilibrium with a smooth velocity and density field.
+void perturb(State& s) {
+  const Grid& g = s.grid;
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t i = g.index(x, y, z);
+        if (s.flag[i] != Cell::kLiquid) continue;
+        set_equilibrium(
+            s, i, 1.0 + 0.01 * std::sin(0.7 * x + 0.3 * z),
+            {0.03 * std::sin(0.5 * y), 0.02 * std::cos(0.4 * z + x), 0.01 * std::sin(0.9 * x)});
+      }
+}
+
+double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+void run_general(State& s, const LatticeModel& m, const SweepFeatures& ft, int steps,
+                 const GrainMap* map = nullptr) {
+  std::vector<double> other(s.f.size(), 0.0), rho(s.grid.cells());
+  std::vector<Vec3> force(map ? map->cell.size() : 0);
+  for (int k = 0; k < steps; ++k) {
+    SweepInput in;
+    in.grid = &s.grid;
+    in.model = &m;
+    in.fin = s.f.data();
+    in.fout = other.data();
+    in.flag = s.flag.data();
+    in.wall_tag = s.wall_tag.data();
+    in.wall_velocity = s.wall_velocity.data();
+    in.mass = s.mass.data();
+    in.fill = s.fill.data();
+    in.rho_out = rho.data();
+    if (map) {
+      in.grain_slot = map->slot_of_cell.data();
+      in.slot_velocity = map->velocity.data();
+      in.slot_force = force.data();
+    }
+    sweep_general(in, ft);
+    s.f.swap(other);
+  }
+}
+
+}  // namespace
+
+TEST(KernelsAgree, PlainBoxMatchesReferenceBgkAndTrt) {
+  for (Collision c : {Collision::kBgk, Collision::kTrt}) {
+    ModelSpec spec = lattice_spec(0.7, {1e-5, -2e-5, 3e-5});
+    spec.collision = c;
+    const LatticeModel m = make_lattice_model(spec);
+    State a = full_state(make_grid(12, 7, 5, true, true, true), m);
+    perturb(a);
+    State b = a;
+    std::vector<double> other(a.f.size());
+    for (int k = 0; k < 15; ++k) {
+      sweep_box(a.grid, m, a.f.data(), other.data());
+      a.f.swap(other);
+      reference_step(b, m);
+    }
+    EXPECT_LT(max_diff(a.f, b.f), 1e-13);
+  }
+}
+
+TEST(KernelsAgree, GeneralMatchesPlainBoxOnPeriodicBox) {
+  const LatticeModel m = make_lattice_model(lattice_spec(0.9, {0, 1e-5, 0}));
+  State a = full_state(make_grid(9, 6, 4, true, true, true), m);
+  perturb(a);
+  State b = a;
+  std::vector<double> other(a.f.size());
+  for (int k = 0; k < 10; ++k) {
+    sweep_box(a.grid, m, a.f.data(), other.data());
+    a.f.swap(other);
+  }
+  run_general(b, m, {}, 10);
+  EXPECT_LT(max_diff(a.f, b.f), 1e-13);
+}
+
+TEST(KernelsAgree, GeneralMatchesReferenceWithWallsMovingLidBinghamTrtAndGrain) {
+  ModelSpec spec = lattice_spec(0.6, {2e-5, 0, -1e-5});
+  spec.collision = Collision::kTrt;
+  spec.fluid.rheology = RheologyKind::kBingham;
+  spec.fluid.yield_stress = 2e-5;
+  spec.tau_max = 3.0;
+  spec.grain_tau = 1.0;
+  const LatticeModel m = make_lattice_model(spec);
+  State a(make_grid(10, 8, 9, true, false, false));
+  mark_walls(a, cylinder_region({0, 4, 4.5}, {1, 0, 0}, 2.0));            // an obstacle
+  mark_walls(a, box_region({-1, -1, 8}, {11, 9, 10}), {0.05, 0.0, 0.0});  // moving lid
+  fill_region(a, [](const Vec3&) { return true; });
+  finalize_fluid(a, m, false);
+  perturb(a);
+  const Units un(1, 1, 1);
+  const GrainState grain{7, 1.6, {5.0, 6.0, 2.5}, {0.01, 0, 0}, {0, 0.005, 0}};
+  const GrainMap map = map_grains(a.grid, a.flag, un, std::span(&grain, 1));
+  ASSERT_GT(map.cell.size(), 5u);
+  State b = a;
+  run_general(a, m, {false, true, true}, 12, &map);
+  for (int k = 0; k < 12; ++k) reference_step(b, m, &map);
+  EXPECT_LT(max_diff(a.f, b.f), 1e-13);
+}
+
+TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
+  ModelSpec spec = lattice_spec(0.6, {0, 0, -2e-4});
+  spec.fluid.rheology = RheologyKind::kBingham;
+  spec.fluid.yield_stress = 1e-5;
+  const LatticeModel m = make_lattice_model(spec);
+  // Grids above kParallelMin cells, so that two threads really share the work.
+  const State init = dam_break_state(m, 40, 16, 32, 12, 20);
+  const GrainState grains[2] = {{1, 2.5, {6, 8, 6}, {0.01, 0, 0}, {}},
+                                {2, 2.0, {8, 5, 12}, {0, 0, -0.01}, {0.01, 0, 0}}};
+  ASSERT_GE(init.grid.cells(), kParallelMin);
+  State out[2];
+  std::vector<GrainLoad> loads[2];
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    Solver s(init, spec);
+    s.set_grains(grains);
+    s.advance(60);
+    out[t] = s.state();
+    loads[t] = s.window_loads();
+  }
+  omp_set_num_threads(2);
+  EXPECT_TRUE(same_state(out[0], out[1]));
+  EXPECT_EQ(std::memcmp(loads[0].data(), loads[1].data(), 2 * sizeof(GrainLoad)), 0);
+  // And the plain box kernel.
+  const LatticeModel mb = make_lattice_model(lattice_spec(0.7, {1e-5, 0, 0}));
+  State box[2];
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    Solver s(full_state(make_grid(32, 32, 16, true, true, true), mb),
+             lattice_spec(0.7, {1e-5, 0, 0}));
+    EXPECT_EQ(s.kernel(), Kernel::kPlainBox);
+    s.advance(10);
+    box[t] = s.state();
+  }
+  omp_set_num_threads(2);
+  EXPECT_TRUE(same_state(box[0], box[1]));
+}
