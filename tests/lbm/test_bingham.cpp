@@ -18,6 +18,10 @@ TEST(Bingham, PlugWidthPlugSpeedAndFluxMatchAnalytic) {
   ModelSpec spec = lattice_spec(tau_pl, {g, 0, 0});
   spec.fluid.rheology = RheologyKind::kBingham;
   spec.fluid.yield_stress = sy;
+  // TRT: its steady solutions depend on Lambda only, not on tau, so the plug (tau ~ 30) next to
+  // the yielded fluid (tau ~ 0.6) is not distorted. With BGK the same setup gives a spurious
+  // slip at the yield surface and a plug 6 % too fast (docs/lbm.md).
+  spec.collision = Collision::kTrt;
   spec.tau_max = 30.0;  // viscosity cap nu_max = 9.8 ~ 300 nu_pl: plug creep < 0.1 % of u_p
   Solver s(full_state(make_grid(1, 1, n, true, true, false), make_lattice_model(spec)), spec);
   auto profile = [&] {
@@ -55,10 +59,11 @@ TEST(Bingham, PlugWidthPlugSpeedAndFluxMatchAnalytic) {
       "%.1f cells (exact %.1f), max profile error %.2e, clamps high %llu\n",
       umax, up, flux, exact_flux, plug / 2.0, y0, err,
       static_cast<unsigned long long>(s.state().clamp_high));
-  // Tolerances: the regularization and the O(dx^2) wall error give ~1 % here; the plug edge is
-  // resolved to one cell.
-  EXPECT_NEAR(umax, up, 0.02 * up);
-  EXPECT_NEAR(flux, exact_flux, 0.02 * exact_flux);
+  // Tolerances: measured errors are ~0.1 % (plug speed) and ~0.5 % (flux: midpoint sum of a
+  // profile with a kink); 1 % allows for the O(dx^2) wall error. The plug edge is resolved to
+  // one cell.
+  EXPECT_NEAR(umax, up, 0.01 * up);
+  EXPECT_NEAR(flux, exact_flux, 0.01 * exact_flux);
   EXPECT_NEAR(plug / 2.0, y0, 1.0);
-  EXPECT_LT(err, 0.03 * up);
+  EXPECT_LT(err, 0.01 * up);
 }
