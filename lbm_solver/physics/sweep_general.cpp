@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "lbm_solver/physics/collide_block.hpp"
 #include "lbm_solver/physics/rheology.hpp"
 
 namespace dfb::lbm {
@@ -33,118 +34,169 @@ void sweep_impl(SweepInput& in) {
   const double* fin = in.fin;
   double* fout = in.fout;
   std::uint64_t low = 0, high = 0;
+  const bool kBulkOk = !kRheo || m.rheology.kind == RheologyKind::kBingham;
+  BlockParams bp;
+  for (int a = 0; a < 3; ++a) bp.g[a] = m.g[a];
+  bp.omega = 1.0 / m.tau0;
+  bp.omega_m = trt_omega_minus(bp.omega, m.trt_magic);
+  bp.magic = m.trt_magic;
+  bp.rheology = m.rheology;
+  bp.tau_min = m.tau_min;
+  bp.tau_max = m.tau_max;
+  // Scalar update of any liquid or interface cell (walls, gas, outflow, grains, any rheology).
+  auto scalar_cell = [&](int x, int y, int z, double& outflow, std::uint64_t& n_low,
+                         std::uint64_t& n_high) {
+    const std::size_t idx = g.index(x, y, z);
+    const Cell self = in.flag[idx];
+    if (!is_fluid(self)) return;
+    const bool interface = kFs && self == Cell::kInterface;
+    double f[kQ];
+    double dm = 0.0;
+    bool gas_dir[kQ] = {};
+    bool any_gas = false;
+    for (int q = 0; q < kQ; ++q) {
+      const int o = opposite(q);
+      const int sx = tx[std::size_t(1 - kC[q][0]) * nx + x];
+      const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
+      const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
+      const double out_q = fin[o * n + idx];  // leaves towards the source cell
+      if (sx < 0 || sy < 0 || sz < 0) {
+        f[q] = out_q;
+        continue;
+      }
+      const std::size_t nb = g.index(sx, sy, sz);
+      const Cell c = in.flag[nb];
+      if (c == Cell::kWall) {
+        const Vec3 uw = in.wall_velocity[in.wall_tag[nb]];
+        const double cu = kC[q][0] * uw.x + kC[q][1] * uw.y + kC[q][2] * uw.z;
+        // rho_w approximated by 1: the correction is O(u_w Ma^2) smaller than the term.
+        f[q] = out_q + 6.0 * kW[q] * cu;
+      } else if (c == Cell::kOutflow) {
+        f[q] = fin[q * n + idx];  // zero gradient
+        const double w = interface ? in.fill[idx] : 1.0;
+        outflow += w * (out_q - f[q]);
+        if (interface) dm += w * (f[q] - out_q);
+      } else if (c == Cell::kGas) {
+        if constexpr (kFs) {
+          gas_dir[q] = true;
+          any_gas = true;
+        } else {
+          f[q] = out_q;  // without free surface a gas cell acts as a wall
+        }
+      } else {
+        f[q] = fin[q * n + nb];
+        if (interface) {
+          const double ex = f[q] - out_q;
+          dm += (c == Cell::kLiquid) ? ex : ex * 0.5 * (in.fill[idx] + in.fill[nb]);
+        }
+      }
+    }
+    if (kFs && any_gas) {
+      // Gas side: f_q = feq_q(rho_G, u) + feq_opp(rho_G, u) - f_opp(x), u the cell's velocity.
+      double r0, j0[3];
+      double fo[kQ];
+      for (int q = 0; q < kQ; ++q) fo[q] = fin[q * n + idx];
+      moments(fo, r0, j0);
+      const double u0[3] = {j0[0] / r0 - 0.5 * m.g[0], j0[1] / r0 - 0.5 * m.g[1],
+                            j0[2] / r0 - 0.5 * m.g[2]};
+      for (int q = 0; q < kQ; ++q) {
+        if (!gas_dir[q]) continue;
+        const int o = opposite(q);
+        f[q] = equilibrium_q(q, m.gas_density, u0) + equilibrium_q(o, m.gas_density, u0) - fo[o];
+      }
+    }
+    double rho, j[3];
+    moments(f, rho, j);
+    double F[3] = {rho * m.g[0], rho * m.g[1], rho * m.g[2]};
+    double tau = m.tau0;
+    if constexpr (kGrains) {
+      const std::int32_t s = in.grain_slot[idx];
+      if (s >= 0) {
+        // p = rho (u_g - u_f): relaxes the fluid towards the grain (docs/lbm.md, IBM sign).
+        const Vec3 ug = in.slot_velocity[s];
+        const double p[3] = {rho * ug.x - (j[0] + 0.5 * F[0]), rho * ug.y - (j[1] + 0.5 * F[1]),
+                             rho * ug.z - (j[2] + 0.5 * F[2])};
+        in.slot_force[s] = {p[0], p[1], p[2]};
+        F[0] += p[0];
+        F[1] += p[1];
+        F[2] += p[2];
+        tau = m.grain_tau;
+      }
+    }
+    const double u[3] = {(j[0] + 0.5 * F[0]) / rho, (j[1] + 0.5 * F[1]) / rho,
+                         (j[2] + 0.5 * F[2]) / rho};
+    double feq[kQ], s[kQ];
+    equilibrium(rho, u, feq);
+    if constexpr (kRheo) {
+      const bool in_grain = kGrains && in.grain_slot[idx] >= 0;
+      if (!in_grain) {
+        tau = rheology_tau(m.rheology, strain_flux(f, feq, u, F), rho);
+        if (tau < m.tau_min) {
+          tau = m.tau_min;
+          ++n_low;
+        } else if (tau > m.tau_max) {
+          tau = m.tau_max;
+          ++n_high;
+        }
+      }
+    }
+    guo_source(u, F, s);
+    const double omega = 1.0 / tau;
+    if constexpr (kTrt) {
+      relax_trt(f, feq, s, omega, trt_omega_minus(omega, m.trt_magic));
+    } else {
+      relax_bgk(f, feq, s, omega);
+    }
+    for (int q = 0; q < kQ; ++q) fout[q * n + idx] = f[q];
+    if (kFs) {
+      in.rho_out[idx] = rho;
+      in.mass[idx] = interface ? in.mass[idx] + dm : rho;
+    }
+  };
 #pragma omp parallel for collapse(2) schedule(static) reduction(+ : low, high) if (n >= kParallelMin)
   for (int z = 0; z < nz; ++z) {
     for (int y = 0; y < ny; ++y) {
       double outflow = 0.0;
-      for (int x = 0; x < nx; ++x) {
+      // Row pointers for the bulk path: source rows of every direction (null beyond a closed
+      // face) and their flags.
+      const double* src[kQ];
+      double* dst[kQ];
+      const Cell* frow[kQ];
+      bool row_ok = kBulkOk;
+      for (int q = 0; q < kQ; ++q) {
+        const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
+        const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
+        row_ok = row_ok && sy >= 0 && sz >= 0;
+        const std::size_t srow = g.index(0, sy < 0 ? 0 : sy, sz < 0 ? 0 : sz);
+        src[q] = fin + q * n + srow;
+        dst[q] = fout + q * n + g.index(0, y, z);
+        frow[q] = in.flag + srow;
+      }
+      // A bulk cell is liquid, not in a grain, away from the x ends, and all its neighbours
+      // are liquid or interface: plain streaming, vectorized collision.
+      auto bulk = [&](int x) {
+        if (!row_ok || x < 1 || x > nx - 2) return false;
         const std::size_t idx = g.index(x, y, z);
-        const Cell self = in.flag[idx];
-        if (!is_fluid(self)) continue;
-        const bool interface = kFs && self == Cell::kInterface;
-        double f[kQ];
-        double dm = 0.0;
-        bool gas_dir[kQ] = {};
-        bool any_gas = false;
-        for (int q = 0; q < kQ; ++q) {
-          const int o = opposite(q);
-          const int sx = tx[std::size_t(1 - kC[q][0]) * nx + x];
-          const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
-          const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
-          const double out_q = fin[o * n + idx];  // leaves towards the source cell
-          if (sx < 0 || sy < 0 || sz < 0) {
-            f[q] = out_q;
-            continue;
-          }
-          const std::size_t nb = g.index(sx, sy, sz);
-          const Cell c = in.flag[nb];
-          if (c == Cell::kWall) {
-            const Vec3 uw = in.wall_velocity[in.wall_tag[nb]];
-            const double cu = kC[q][0] * uw.x + kC[q][1] * uw.y + kC[q][2] * uw.z;
-            // rho_w approximated by 1: the correction is O(u_w Ma^2) smaller than the term.
-            f[q] = out_q + 6.0 * kW[q] * cu;
-          } else if (c == Cell::kOutflow) {
-            f[q] = fin[q * n + idx];  // zero gradient
-            const double w = interface ? in.fill[idx] : 1.0;
-            outflow += w * (out_q - f[q]);
-            if (interface) dm += w * (f[q] - out_q);
-          } else if (c == Cell::kGas) {
-            if constexpr (kFs) {
-              gas_dir[q] = true;
-              any_gas = true;
-            } else {
-              f[q] = out_q;  // without free surface a gas cell acts as a wall
-            }
-          } else {
-            f[q] = fin[q * n + nb];
-            if (interface) {
-              const double ex = f[q] - out_q;
-              dm += (c == Cell::kLiquid) ? ex : ex * 0.5 * (in.fill[idx] + in.fill[nb]);
-            }
-          }
-        }
-        if (kFs && any_gas) {
-          // Gas side: f_q = feq_q(rho_G, u) + feq_opp(rho_G, u) - f_opp(x), u the cell's velocity.
-          double r0, j0[3];
-          double fo[kQ];
-          for (int q = 0; q < kQ; ++q) fo[q] = fin[q * n + idx];
-          moments(fo, r0, j0);
-          const double u0[3] = {j0[0] / r0 - 0.5 * m.g[0], j0[1] / r0 - 0.5 * m.g[1],
-                                j0[2] / r0 - 0.5 * m.g[2]};
-          for (int q = 0; q < kQ; ++q) {
-            if (!gas_dir[q]) continue;
-            const int o = opposite(q);
-            f[q] =
-                equilibrium_q(q, m.gas_density, u0) + equilibrium_q(o, m.gas_density, u0) - fo[o];
-          }
-        }
-        double rho, j[3];
-        moments(f, rho, j);
-        double F[3] = {rho * m.g[0], rho * m.g[1], rho * m.g[2]};
-        double tau = m.tau0;
+        if (in.flag[idx] != Cell::kLiquid) return false;
         if constexpr (kGrains) {
-          const std::int32_t s = in.grain_slot[idx];
-          if (s >= 0) {
-            // p = rho (u_g - u_f): relaxes the fluid towards the grain (docs/lbm.md, IBM sign).
-            const Vec3 ug = in.slot_velocity[s];
-            const double p[3] = {rho * ug.x - (j[0] + 0.5 * F[0]), rho * ug.y - (j[1] + 0.5 * F[1]),
-                                 rho * ug.z - (j[2] + 0.5 * F[2])};
-            in.slot_force[s] = {p[0], p[1], p[2]};
-            F[0] += p[0];
-            F[1] += p[1];
-            F[2] += p[2];
-            tau = m.grain_tau;
-          }
+          if (in.grain_slot[idx] >= 0) return false;
         }
-        const double u[3] = {(j[0] + 0.5 * F[0]) / rho, (j[1] + 0.5 * F[1]) / rho,
-                             (j[2] + 0.5 * F[2]) / rho};
-        double feq[kQ], s[kQ];
-        equilibrium(rho, u, feq);
-        if constexpr (kRheo) {
-          const bool in_grain = kGrains && in.grain_slot[idx] >= 0;
-          if (!in_grain) {
-            tau = rheology_tau(m.rheology, strain_flux(f, feq, u, F), rho);
-            if (tau < m.tau_min) {
-              tau = m.tau_min;
-              ++low;
-            } else if (tau > m.tau_max) {
-              tau = m.tau_max;
-              ++high;
-            }
-          }
+        bool ok = true;
+        for (int q = 1; q < kQ; ++q) ok = ok && is_fluid(frow[q][x - kC[q][0]]);
+        return ok;
+      };
+      for (int x = 0; x < nx;) {
+        if (bulk(x)) {
+          int e = x + 1;
+          while (e < nx && e - x < kBlock && bulk(e)) ++e;
+          const std::size_t idx = g.index(x, y, z);
+          collide_block<kTrt, kRheo>(src, dst, x, e - x, bp, kFs ? in.rho_out + idx : nullptr,
+                                     kFs ? in.mass + idx : nullptr, low, high);
+          x = e;
+          continue;
         }
-        guo_source(u, F, s);
-        const double omega = 1.0 / tau;
-        if constexpr (kTrt) {
-          relax_trt(f, feq, s, omega, trt_omega_minus(omega, m.trt_magic));
-        } else {
-          relax_bgk(f, feq, s, omega);
-        }
-        for (int q = 0; q < kQ; ++q) fout[q * n + idx] = f[q];
-        if (kFs) {
-          in.rho_out[idx] = rho;
-          in.mass[idx] = interface ? in.mass[idx] + dm : rho;
-        }
+        scalar_cell(x, y, z, outflow, low, high);
+        ++x;
       }
       if (in.row_outflow) in.row_outflow[std::size_t(y) + std::size_t(ny) * z] = outflow;
     }

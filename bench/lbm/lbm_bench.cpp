@@ -1,0 +1,156 @@
+// LBM throughput benchmark (not a test): MLUPS of (a) a plain D3Q19 BGK box, (b) a free-surface
+// Bingham dam break counting liquid + interface cells, (c) the dam break with 1000 immersed
+// grains, each on 1 and 2 OpenMP threads, beside a STREAM-style triad measured in the same run
+// and the roofline it implies.
+// Usage: lbm_bench [--quick] [--case a|b|c] [--threads N]
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "lbm_solver/physics/geometry.hpp"
+#include "lbm_solver/physics/solver.hpp"
+
+using namespace dfb::lbm;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Best-of-10 triad a = b + s c over 3 x 256 MiB; bytes counted as STREAM does (24 per element,
+// write-allocate traffic not counted).
+double triad_gbs() {
+  const std::size_t n = std::size_t(1) << 25;
+  std::vector<double> a(n, 1.0), b(n, 2.0), c(n, 3.0);
+  double best = 0;
+  for (int r = 0; r < 10; ++r) {
+    const auto t0 = Clock::now();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 1.5 * c[i];
+    best = std::max(best, 24.0 * double(n) / seconds_since(t0) / 1e9);
+  }
+  if (a[7] != 2.0 + 1.5 * 3.0) std::printf("triad check failed\n");
+  return best;
+}
+
+ModelSpec lattice_model(double tau, Vec3 g, bool bingham) {
+  ModelSpec spec;
+  spec.units = Units(1.0, 1.0, 1.0);
+  spec.fluid.viscosity = (tau - 0.5) * kCs2;
+  spec.gravity = g;
+  if (bingham) {
+    spec.fluid.rheology = RheologyKind::kBingham;
+    spec.fluid.yield_stress = 2e-5;
+    spec.collision = Collision::kTrt;
+    spec.tau_max = 10.0;
+  }
+  return spec;
+}
+
+struct Result {
+  double mlups;
+  double active_fraction;
+};
+
+Result run_box(int n, int steps) {
+  Grid g;
+  g.nx = n;
+  g.ny = n;
+  g.nz = n / 2;
+  g.periodic[0] = g.periodic[1] = g.periodic[2] = true;
+  const ModelSpec spec = lattice_model(0.6, {1e-6, 0, 0}, false);
+  State s(g);
+  fill_region(s, [](const Vec3&) { return true; });
+  finalize_fluid(s, make_lattice_model(spec), false);
+  Solver solver(std::move(s), spec);
+  solver.advance(2);
+  const auto t0 = Clock::now();
+  solver.advance(steps);
+  return {double(g.cells()) * steps / seconds_since(t0) / 1e6, 1.0};
+}
+
+Result run_dam(int steps, int grains) {
+  Grid g;
+  g.nx = 160;
+  g.ny = 40;
+  g.nz = 64;
+  const ModelSpec spec = lattice_model(0.55, {0, 0, -1e-4}, true);
+  State s(g);
+  fill_region(s, box_region({0, 0, 0}, {60, 40, 48}));
+  finalize_fluid(s, make_lattice_model(spec), true);
+  Solver solver(std::move(s), spec);
+  std::vector<GrainState> gs;
+  unsigned long long lcg = 12345;
+  auto rnd = [&] {
+    lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(lcg >> 11) / double(1ULL << 53);
+  };
+  for (int i = 0; i < grains; ++i)
+    gs.push_back({i, 1.0 + 1.5 * rnd(), {3 + 54 * rnd(), 3 + 34 * rnd(), 3 + 42 * rnd()}, {}, {}});
+  solver.advance(20);  // let the column start moving
+  long long active = 0;
+  const auto t0 = Clock::now();
+  for (int k = 0; k < steps; ++k) {
+    if (grains > 0) solver.set_grains(gs);         // one coupling window per step
+    const Diagnostics d = solver.diagnostics();    // outside the timed kernel would be fairer,
+    active += d.liquid_cells + d.interface_cells;  // but it is cheap next to a step
+    solver.advance(1);
+  }
+  const double t = seconds_since(t0);
+  // Subtract the diagnostics cost measured separately.
+  const auto t1 = Clock::now();
+  for (int k = 0; k < steps; ++k) (void)solver.diagnostics();
+  const double td = seconds_since(t1);
+  return {double(active) / (t - td) / 1e6, double(active) / steps / double(g.cells())};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  char only = 0;
+  std::vector<int> thread_counts = {1, 2};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    if (std::strcmp(argv[i], "--case") == 0 && i + 1 < argc) only = argv[++i][0];
+    if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
+      thread_counts = {std::atoi(argv[++i])};
+  }
+  const int box_n = quick ? 64 : 128, box_steps = quick ? 5 : 30, dam_steps = quick ? 5 : 60;
+  std::printf("# lbm_bench: D3Q19 double, pull scheme with two arrays\n");
+  std::printf("# bytes per cell update: 19 loads + 19 stores of 8 B = 304 B (STREAM counting);\n");
+  std::printf("# roofline MLUPS = triad GB/s / 304 B\n");
+  for (int threads : thread_counts) {
+    omp_set_num_threads(threads);
+    const double bw = triad_gbs();
+    const double roof = bw * 1e9 / 304.0 / 1e6;
+    std::printf("threads %d: triad %.1f GB/s -> roofline %.0f MLUPS\n", threads, bw, roof);
+    if (!only || only == 'a') {
+      const Result a = run_box(box_n, box_steps);
+      std::printf("  (a) plain BGK box %dx%dx%d      : %7.1f MLUPS (%.0f %% of roofline)\n", box_n,
+                  box_n, box_n / 2, a.mlups, 100 * a.mlups / roof);
+    }
+    double b_mlups = 0;
+    if (!only || only == 'b') {
+      const Result b = run_dam(dam_steps, 0);
+      b_mlups = b.mlups;
+      std::printf(
+          "  (b) FS Bingham dam break        : %7.1f MLUPS of active cells (%.0f %% active)\n",
+          b.mlups, 100 * b.active_fraction);
+    }
+    if (!only || only == 'c') {
+      const Result c = run_dam(dam_steps, 1000);
+      std::printf("  (c) dam break + 1000 grains     : %7.1f MLUPS of active cells", c.mlups);
+      if (b_mlups > 0) std::printf(" (%.0f %% of b)", 100 * c.mlups / b_mlups);
+      std::printf("\n");
+    }
+  }
+  return 0;
+}

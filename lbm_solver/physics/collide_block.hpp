@@ -1,0 +1,165 @@
+#pragma once
+// Vectorized collision of a run of up to kBlock consecutive cells of one x-row whose
+// distributions are pulled from plain neighbours (no wall, gas, outflow or grain involved).
+// Every phase is a loop over x innermost, so each loop is a contiguous SIMD loop; the block
+// rows stay in L1 between the phases. Used by sweep_box for all cells and by sweep_general for
+// its bulk cells. Same formulas as lattice.hpp / rheology.hpp (Bingham only: Herschel-Bulkley
+// cells take the scalar path).
+//
+// Pre:  src[q] + x - c_qx is the source of direction q for cell x of the run; dst[q] + x the
+//       destination; sources and destinations do not overlap; rho_out/mass_out point at the
+//       first cell of the run (or are null).
+
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "lbm_solver/physics/lattice.hpp"
+#include "lbm_solver/physics/model.hpp"
+
+namespace dfb::lbm {
+
+inline constexpr int kBlock = 32;
+
+// Compile-time loop: body(std::integral_constant<int, q>) for q = 0..N-1 as straight-line code
+// (a runtime q loop inside the x loop gets vectorized as gathers instead).
+template <int N, class F, int... Q>
+inline void static_for_impl(F&& body, std::integer_sequence<int, Q...>) {
+  (body(std::integral_constant<int, Q>{}), ...);
+}
+template <int N, class F>
+inline void static_for(F&& body) {
+  static_for_impl<N>(body, std::make_integer_sequence<int, N>{});
+}
+
+struct BlockParams {
+  double g[3] = {0, 0, 0};
+  double omega = 1.0;    // Newtonian 1/tau
+  double omega_m = 1.0;  // Newtonian TRT antisymmetric rate
+  double magic = 3.0 / 16.0;
+  Rheology rheology;  // Bingham when kRheo
+  double tau_min = 0.5, tau_max = 10.0;
+};
+
+template <bool kTrt, bool kRheo>
+inline void collide_block(const double* const* src, double* const* dst, int x0, int len,
+                          const BlockParams& p, double* rho_out, double* mass_out,
+                          std::uint64_t& low, std::uint64_t& high) {
+  // f[q][x]: the pulled distribution q of cell x0 + x, read in place (no copy: the rows are in
+  // L1 after the first phase touches them).
+  const double* f[kQ];
+  for (int q = 0; q < kQ; ++q) f[q] = src[q] + x0 - kC[q][0];
+  alignas(64) double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock];
+  alignas(64) double om[kBlock], omm[kBlock];
+  const double g0 = p.g[0], g1 = p.g[1], g2 = p.g[2];
+#pragma omp simd
+  for (int x = 0; x < len; ++x) {
+    double d = 0, jx = 0, jy = 0, jz = 0;
+    static_for<kQ>([&](auto q) {
+      d += f[q][x];
+      if constexpr (kC[q][0] != 0) jx += kC[q][0] * f[q][x];
+      if constexpr (kC[q][1] != 0) jy += kC[q][1] * f[q][x];
+      if constexpr (kC[q][2] != 0) jz += kC[q][2] * f[q][x];
+    });
+    rho[x] = d;
+    ux[x] = (jx + 0.5 * d * g0) / d;
+    uy[x] = (jy + 0.5 * d * g1) / d;
+    uz[x] = (jz + 0.5 * d * g2) / d;
+    om[x] = p.omega;
+    omm[x] = p.omega_m;
+  }
+  auto feq_of = [&](auto q, int x) {
+    const double cu = kC[q][0] * ux[x] + kC[q][1] * uy[x] + kC[q][2] * uz[x];
+    const double usq = 1.5 * (ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x]);
+    return kW[q] * rho[x] * (1.0 + 3.0 * cu + 4.5 * cu * cu - usq);
+  };
+  auto src_of = [&](auto q, int x) {
+    const double F0 = rho[x] * g0, F1 = rho[x] * g1, F2 = rho[x] * g2;
+    const double uf = ux[x] * F0 + uy[x] * F1 + uz[x] * F2;
+    const double cf = kC[q][0] * F0 + kC[q][1] * F1 + kC[q][2] * F2;
+    const double cu = kC[q][0] * ux[x] + kC[q][1] * uy[x] + kC[q][2] * uz[x];
+    return kW[q] * (3.0 * (cf - uf) + 9.0 * cu * cf);
+  };
+  if constexpr (kRheo) {
+    alignas(64) double P[6][kBlock] = {};
+    static_for<kQ>([&](auto q) {
+      if constexpr (q != 0) {
+#pragma omp simd
+        for (int x = 0; x < len; ++x) {
+          const double dq = f[q][x] - feq_of(q, x);
+          constexpr int cx = kC[q][0], cy = kC[q][1], cz = kC[q][2];
+          if constexpr (cx != 0) P[0][x] += dq;
+          if constexpr (cy != 0) P[1][x] += dq;
+          if constexpr (cz != 0) P[2][x] += dq;
+          if constexpr (cx * cy != 0) P[3][x] += cx * cy * dq;
+          if constexpr (cx * cz != 0) P[4][x] += cx * cz * dq;
+          if constexpr (cy * cz != 0) P[5][x] += cy * cz * dq;
+        }
+      }
+    });
+    const Rheology& r = p.rheology;
+    const double tau_cap = 0.5 + r.nu_max / kCs2, tau_pl = 0.5 + r.nu / kCs2;
+    std::uint64_t lo = 0, hi = 0;
+#pragma omp simd reduction(+ : lo, hi)
+    for (int x = 0; x < len; ++x) {
+      const double d = rho[x], F0 = d * g0, F1 = d * g1, F2 = d * g2;
+      const double pxx = P[0][x] + ux[x] * F0, pyy = P[1][x] + uy[x] * F1,
+                   pzz = P[2][x] + uz[x] * F2;
+      const double pxy = P[3][x] + 0.5 * (ux[x] * F1 + uy[x] * F0);
+      const double pxz = P[4][x] + 0.5 * (ux[x] * F2 + uz[x] * F0);
+      const double pyz = P[5][x] + 0.5 * (uy[x] * F2 + uz[x] * F1);
+      const double pp =
+          pxx * pxx + pyy * pyy + pzz * pzz + 2.0 * (pxy * pxy + pxz * pxz + pyz * pyz);
+      const double qm = std::sqrt(2.0 * pp) / (2.0 * d * kCs2);
+      const double ys = r.sigma_y / d;
+      const double gamma_c = ys / (r.nu_max - r.nu);
+      const double gamma = qm <= tau_cap * gamma_c ? qm / tau_cap : (qm - ys / kCs2) / tau_pl;
+      double tau = gamma > 0.0 ? qm / gamma : tau_cap;
+      lo += tau < p.tau_min;
+      hi += tau > p.tau_max;
+      tau = tau < p.tau_min ? p.tau_min : (tau > p.tau_max ? p.tau_max : tau);
+      om[x] = 1.0 / tau;
+      omm[x] = 1.0 / (0.5 + p.magic / (tau - 0.5));
+    }
+    low += lo;
+    high += hi;
+  }
+  if constexpr (kTrt) {
+#pragma omp simd
+    for (int x = 0; x < len; ++x) {
+      const double e = feq_of(std::integral_constant<int, 0>{}, x);
+      const double s = src_of(std::integral_constant<int, 0>{}, x);
+      dst[0][x0 + x] = f[0][x] - om[x] * (f[0][x] - e) + (1.0 - 0.5 * om[x]) * s;
+    }
+    static_for<kQ / 2>([&](auto h) {
+      constexpr int q = 2 * h + 1, o = q + 1;
+      const std::integral_constant<int, q> qc;
+      const std::integral_constant<int, o> oc;
+#pragma omp simd
+      for (int x = 0; x < len; ++x) {
+        const double eq = feq_of(qc, x), eo = feq_of(oc, x);
+        const double sq = src_of(qc, x), so = src_of(oc, x);
+        const double fp = 0.5 * (f[q][x] + f[o][x]), fm = 0.5 * (f[q][x] - f[o][x]);
+        const double dp = -om[x] * (fp - 0.5 * (eq + eo)) + (1.0 - 0.5 * om[x]) * 0.5 * (sq + so);
+        const double dm = -omm[x] * (fm - 0.5 * (eq - eo)) + (1.0 - 0.5 * omm[x]) * 0.5 * (sq - so);
+        dst[q][x0 + x] = f[q][x] + dp + dm;
+        dst[o][x0 + x] = f[o][x] + dp - dm;
+      }
+    });
+  } else {
+    static_for<kQ>([&](auto q) {
+      double* out = dst[q] + x0;
+#pragma omp simd
+      for (int x = 0; x < len; ++x) {
+        const double e = feq_of(q, x), s = src_of(q, x);
+        out[x] = f[q][x] - om[x] * (f[q][x] - e) + (1.0 - 0.5 * om[x]) * s;
+      }
+    });
+  }
+  if (rho_out) {
+#pragma omp simd
+    for (int x = 0; x < len; ++x) rho_out[x] = mass_out[x] = rho[x];
+  }
+}
+
+}  // namespace dfb::lbm
