@@ -24,10 +24,10 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Best-of-10 triad a = b + s c over 3 x 256 MiB; bytes counted as STREAM does (24 per element,
+// Best-of-10 triad a = b + s c over 3 x 128 MiB; bytes counted as STREAM does (24 per element,
 // write-allocate traffic not counted).
 double triad_gbs() {
-  const std::size_t n = std::size_t(1) << 25;
+  const std::size_t n = std::size_t(1) << 24;
   std::vector<double> a(n, 1.0), b(n, 2.0), c(n, 3.0);
   double best = 0;
   for (int r = 0; r < 10; ++r) {

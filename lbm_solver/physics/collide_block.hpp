@@ -23,12 +23,14 @@ inline constexpr int kBlock = 32;
 
 // Compile-time loop: body(std::integral_constant<int, q>) for q = 0..N-1 as straight-line code
 // (a runtime q loop inside the x loop gets vectorized as gathers instead).
+#define DFB_LBM_INLINE __attribute__((always_inline))
+
 template <int N, class F, int... Q>
-inline void static_for_impl(F&& body, std::integer_sequence<int, Q...>) {
+inline DFB_LBM_INLINE void static_for_impl(F&& body, std::integer_sequence<int, Q...>) {
   (body(std::integral_constant<int, Q>{}), ...);
 }
 template <int N, class F>
-inline void static_for(F&& body) {
+inline DFB_LBM_INLINE void static_for(F&& body) {
   static_for_impl<N>(body, std::make_integer_sequence<int, N>{});
 }
 
@@ -42,7 +44,7 @@ struct BlockParams {
 };
 
 template <bool kTrt, bool kRheo>
-inline void collide_block(const double* const* src, double* const* dst, int x0, int len,
+inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const* dst, int x0, int len,
                           const BlockParams& p, double* rho_out, double* mass_out,
                           std::uint64_t& low, std::uint64_t& high) {
   // f[q][x]: the pulled distribution q of cell x0 + x, read in place (no copy: the rows are in
@@ -55,7 +57,7 @@ inline void collide_block(const double* const* src, double* const* dst, int x0, 
 #pragma omp simd
   for (int x = 0; x < len; ++x) {
     double d = 0, jx = 0, jy = 0, jz = 0;
-    static_for<kQ>([&](auto q) {
+    static_for<kQ>([&](auto q) DFB_LBM_INLINE {
       d += f[q][x];
       if constexpr (kC[q][0] != 0) jx += kC[q][0] * f[q][x];
       if constexpr (kC[q][1] != 0) jy += kC[q][1] * f[q][x];
@@ -68,12 +70,12 @@ inline void collide_block(const double* const* src, double* const* dst, int x0, 
     om[x] = p.omega;
     omm[x] = p.omega_m;
   }
-  auto feq_of = [&](auto q, int x) {
+  auto feq_of = [&](auto q, int x) DFB_LBM_INLINE {
     const double cu = kC[q][0] * ux[x] + kC[q][1] * uy[x] + kC[q][2] * uz[x];
     const double usq = 1.5 * (ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x]);
     return kW[q] * rho[x] * (1.0 + 3.0 * cu + 4.5 * cu * cu - usq);
   };
-  auto src_of = [&](auto q, int x) {
+  auto src_of = [&](auto q, int x) DFB_LBM_INLINE {
     const double F0 = rho[x] * g0, F1 = rho[x] * g1, F2 = rho[x] * g2;
     const double uf = ux[x] * F0 + uy[x] * F1 + uz[x] * F2;
     const double cf = kC[q][0] * F0 + kC[q][1] * F1 + kC[q][2] * F2;
@@ -82,7 +84,7 @@ inline void collide_block(const double* const* src, double* const* dst, int x0, 
   };
   if constexpr (kRheo) {
     alignas(64) double P[6][kBlock] = {};
-    static_for<kQ>([&](auto q) {
+    static_for<kQ>([&](auto q) DFB_LBM_INLINE {
       if constexpr (q != 0) {
 #pragma omp simd
         for (int x = 0; x < len; ++x) {
@@ -131,7 +133,7 @@ inline void collide_block(const double* const* src, double* const* dst, int x0, 
       const double s = src_of(std::integral_constant<int, 0>{}, x);
       dst[0][x0 + x] = f[0][x] - om[x] * (f[0][x] - e) + (1.0 - 0.5 * om[x]) * s;
     }
-    static_for<kQ / 2>([&](auto h) {
+    static_for<kQ / 2>([&](auto h) DFB_LBM_INLINE {
       constexpr int q = 2 * h + 1, o = q + 1;
       const std::integral_constant<int, q> qc;
       const std::integral_constant<int, o> oc;
@@ -147,7 +149,7 @@ inline void collide_block(const double* const* src, double* const* dst, int x0, 
       }
     });
   } else {
-    static_for<kQ>([&](auto q) {
+    static_for<kQ>([&](auto q) DFB_LBM_INLINE {
       double* out = dst[q] + x0;
 #pragma omp simd
       for (int x = 0; x < len; ++x) {
