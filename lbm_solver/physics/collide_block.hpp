@@ -44,9 +44,10 @@ struct BlockParams {
 };
 
 template <bool kTrt, bool kRheo>
-inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const* dst, int x0, int len,
-                          const BlockParams& p, double* rho_out, double* mass_out,
-                          std::uint64_t& low, std::uint64_t& high) {
+inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const* dst, int x0,
+                                         int len, const BlockParams& p, double* rho_out,
+                                         double* mass_out, std::uint64_t& low,
+                                         std::uint64_t& high) {
   // f[q][x]: the pulled distribution q of cell x0 + x, read in place (no copy: the rows are in
   // L1 after the first phase touches them).
   const double* f[kQ];

@@ -24,13 +24,19 @@ void check(const GrainState& g, std::set<std::int64_t>& ids) {
 
 }  // namespace
 
-GrainMap map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
-                    std::span<const GrainState> grains) {
-  GrainMap map;
-  map.slot_of_cell.assign(grid.cells(), -1);
+void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
+                std::span<const GrainState> grains, GrainMap& map) {
+  if (map.slot_of_cell.size() != grid.cells()) {
+    map.slot_of_cell.assign(grid.cells(), -1);
+  } else {
+    for (std::size_t c : map.cell) map.slot_of_cell[c] = -1;
+  }
+  map.cell.clear();
+  map.grain.clear();
+  map.arm.clear();
+  map.velocity.clear();
+  std::vector<double> best;  // per slot: squared distance to its grain centre
   std::set<std::int64_t> ids;
-  std::vector<double> best(grid.cells(), 0.0);
-  std::vector<std::int32_t> owner(grid.cells(), -1);
   for (std::size_t gi = 0; gi < grains.size(); ++gi) {
     const GrainState& g = grains[gi];
     check(g, ids);
@@ -49,34 +55,34 @@ GrainMap map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units
           const std::size_t idx = grid.index(x, y, z);
           if (flag[idx] == Cell::kWall || flag[idx] == Cell::kOutflow) continue;
           const Vec3 c = grid.centre(x, y, z);
-          const double d2 = (c.x - g.position.x) * (c.x - g.position.x) +
-                            (c.y - g.position.y) * (c.y - g.position.y) +
-                            (c.z - g.position.z) * (c.z - g.position.z);
+          const Vec3 r{c.x - g.position.x, c.y - g.position.y, c.z - g.position.z};
+          const double d2 = r.x * r.x + r.y * r.y + r.z * r.z;
           if (d2 > g.radius * g.radius) continue;
-          if (owner[idx] < 0 || d2 < best[idx]) {
-            owner[idx] = std::int32_t(gi);
-            best[idx] = d2;
+          std::int32_t s = map.slot_of_cell[idx];
+          if (s < 0) {
+            s = std::int32_t(map.cell.size());
+            map.slot_of_cell[idx] = s;
+            map.cell.push_back(idx);
+            map.grain.push_back(std::int32_t(gi));
+            map.arm.push_back(r);
+            best.push_back(d2);
+          } else if (d2 < best[s]) {
+            map.grain[s] = std::int32_t(gi);
+            map.arm[s] = r;
+            best[s] = d2;
           }
         }
   }
-  for (std::size_t idx = 0; idx < grid.cells(); ++idx) {
-    if (owner[idx] < 0) continue;
-    const GrainState& g = grains[owner[idx]];
-    const int x = int(idx % grid.nx), y = int((idx / grid.nx) % grid.ny),
-              z = int(idx / (std::size_t(grid.nx) * grid.ny));
-    const Vec3 c = grid.centre(x, y, z);
-    const Vec3 r{c.x - g.position.x, c.y - g.position.y, c.z - g.position.z};
+  map.velocity.resize(map.cell.size());
+  for (std::size_t s = 0; s < map.cell.size(); ++s) {
+    const GrainState& g = grains[map.grain[s]];
+    const Vec3& r = map.arm[s];
     const Vec3& w = g.angular_velocity;
     const Vec3 v{g.velocity.x + w.y * r.z - w.z * r.y, g.velocity.y + w.z * r.x - w.x * r.z,
                  g.velocity.z + w.x * r.y - w.y * r.x};
-    map.slot_of_cell[idx] = std::int32_t(map.cell.size());
-    map.cell.push_back(idx);
-    map.grain.push_back(owner[idx]);
-    map.arm.push_back(r);
-    map.velocity.push_back({units.velocity_to_lattice(v.x), units.velocity_to_lattice(v.y),
-                            units.velocity_to_lattice(v.z)});
+    map.velocity[s] = {units.velocity_to_lattice(v.x), units.velocity_to_lattice(v.y),
+                       units.velocity_to_lattice(v.z)};
   }
-  return map;
 }
 
 }  // namespace dfb::lbm

@@ -33,16 +33,24 @@ struct GrainLoad {
 // Cells covered by grains: per cell a slot (or -1); per slot its grain, lever arm and velocity.
 struct GrainMap {
   std::vector<std::int32_t> slot_of_cell;  // size cells
-  std::vector<std::size_t> cell;           // per slot, increasing cell index
+  std::vector<std::size_t> cell;           // per slot, in the order the grains cover them
   std::vector<std::int32_t> grain;         // per slot: index into the grain list
   std::vector<Vec3> arm;                   // per slot: cell centre - grain centre [m]
   std::vector<Vec3> velocity;              // per slot: rigid-body velocity, lattice units
 };
 
 // Validates every grain (finite values, radius > 0, unique ids) and voxelizes: a cell belongs to
-// the grain whose centre is nearest among those containing the cell centre. Wall cells are
-// skipped. Throws std::invalid_argument naming the grain id and the bad field.
-GrainMap map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
-                    std::span<const GrainState> grains);
+// the grain whose centre is nearest among those containing the cell centre (ties: the earlier
+// grain). Wall and outflow cells are skipped. Throws std::invalid_argument naming the grain id
+// and the bad field. Reuses `map` (cost proportional to the covered cells, not the grid).
+void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
+                std::span<const GrainState> grains, GrainMap& map);
+
+inline GrainMap map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
+                           std::span<const GrainState> grains) {
+  GrainMap map;
+  map_grains(grid, flag, units, grains, map);
+  return map;
+}
 
 }  // namespace dfb::lbm
