@@ -52,3 +52,46 @@ TEST(Poiseuille, TrtMagicParameterIsExact) {
   EXPECT_LT(poiseuille_error(8, 0.8, Collision::kTrt), 1e-8);
   EXPECT_LT(poiseuille_error(8, 1.5, Collision::kTrt), 1e-8);
 }
+
+namespace {
+
+// Relative error of the flux through a voxelized pipe of radius r (cells) against
+// Hagen-Poiseuille Q = pi g r_e^4 / (8 nu), r_e the radius of equal area.
+double pipe_flux_error(int r) {
+  const int d = 2 * r + 2;
+  const double tau = 1.1, nu = (tau - 0.5) * kCs2, g = 4.0 * nu * 0.01 / (r * r);  // u_max 0.01
+  ModelSpec spec = lattice_spec(tau, {g, 0, 0});
+  spec.collision = Collision::kTrt;
+  const LatticeModel m = make_lattice_model(spec);
+  State st(make_grid(1, d, d, true, false, false));
+  mark_walls(st, subtract_region([](const Vec3&) { return true; },
+                                 cylinder_region({0, d / 2.0, d / 2.0}, {1, 0, 0}, r)));
+  fill_region(st, [](const Vec3&) { return true; });
+  finalize_fluid(st, m, false);
+  Solver s(st, spec);
+  s.advance(int(5.0 * r * r / nu));
+  double flux = 0, area = 0;
+  for (std::size_t i = 0; i < s.state().grid.cells(); ++i) {
+    if (s.state().flag[i] != Cell::kLiquid) continue;
+    flux += velocity(s.state(), m, i).x;
+    area += 1.0;
+  }
+  // Radius of the circle with the voxelized cross-section's area (removes the area error of
+  // the staircase, which is erratic in r).
+  const double re = std::sqrt(area / M_PI);
+  const double exact = M_PI * g * std::pow(re, 4) / (8 * nu);
+  return std::abs(flux - exact) / exact;
+}
+
+}  // namespace
+
+// Staircase walls make the pipe at best first order (measured: 2.5 %, 2.2 %, 1.9 % for
+// r = 4, 8, 12 against the equal-area radius); asserted: the error shrinks under refinement
+// and stays below 2.5 %.
+TEST(Poiseuille, PipeFluxApproachesHagenPoiseuille) {
+  const double e4 = pipe_flux_error(4), e8 = pipe_flux_error(8), e12 = pipe_flux_error(12);
+  std::printf("pipe flux errors r=4: %.3e r=8: %.3e r=12: %.3e\n", e4, e8, e12);
+  EXPECT_LT(e8, e4);
+  EXPECT_LT(e12, e8);
+  EXPECT_LT(e12, 0.025);
+}
