@@ -41,19 +41,29 @@ struct BlockParams {
   double magic = 3.0 / 16.0;
   Rheology rheology;  // Bingham when kRheo
   double tau_min = 0.5, tau_max = 10.0;
+  double grain_omega = 1.0;  // 1/grain_tau
 };
 
-template <bool kTrt, bool kRheo>
+// Immersed-grain data of a run (all null without grains): per cell its slot or -1, per slot the
+// rigid-body velocity and the output force density p = rho (u_g - u_f) on the fluid.
+struct BlockGrains {
+  const std::int32_t* slot = nullptr;  // at the first cell of the run
+  const Vec3* velocity = nullptr;
+  Vec3* force = nullptr;
+};
+
+template <bool kTrt, bool kRheo, bool kGrains = false>
 inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const* dst, int x0,
                                          int len, const BlockParams& p, double* rho_out,
-                                         double* mass_out, std::uint64_t& low,
-                                         std::uint64_t& high) {
+                                         double* mass_out, std::uint64_t& low, std::uint64_t& high,
+                                         const BlockGrains& gr = {}) {
   // f[q][x]: the pulled distribution q of cell x0 + x, read in place (no copy: the rows are in
   // L1 after the first phase touches them).
   const double* f[kQ];
   for (int q = 0; q < kQ; ++q) f[q] = src[q] + x0 - kC[q][0];
   alignas(64) double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock];
   alignas(64) double om[kBlock], omm[kBlock];
+  alignas(64) double fx[kBlock], fy[kBlock], fz[kBlock];  // force density F
   const double g0 = p.g[0], g1 = p.g[1], g2 = p.g[2];
 #pragma omp simd
   for (int x = 0; x < len; ++x) {
@@ -70,6 +80,27 @@ inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const
     uz[x] = (jz + 0.5 * d * g2) / d;
     om[x] = p.omega;
     omm[x] = p.omega_m;
+    fx[x] = d * g0;
+    fy[x] = d * g1;
+    fz[x] = d * g2;
+  }
+  if constexpr (kGrains) {
+    // u above is the unforced velocity u_f; add p and shift u by p / (2 rho).
+    for (int x = 0; x < len; ++x) {
+      const std::int32_t sl = gr.slot[x];
+      if (sl < 0) continue;
+      const Vec3 ug = gr.velocity[sl];
+      const Vec3 pf{rho[x] * (ug.x - ux[x]), rho[x] * (ug.y - uy[x]), rho[x] * (ug.z - uz[x])};
+      gr.force[sl] = pf;
+      fx[x] += pf.x;
+      fy[x] += pf.y;
+      fz[x] += pf.z;
+      ux[x] += 0.5 * pf.x / rho[x];
+      uy[x] += 0.5 * pf.y / rho[x];
+      uz[x] += 0.5 * pf.z / rho[x];
+      om[x] = p.grain_omega;
+      omm[x] = 1.0 / (0.5 + p.magic / (1.0 / p.grain_omega - 0.5));
+    }
   }
   auto feq_of = [&](auto q, int x) DFB_LBM_INLINE {
     const double cu = kC[q][0] * ux[x] + kC[q][1] * uy[x] + kC[q][2] * uz[x];
@@ -77,7 +108,7 @@ inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const
     return kW[q] * rho[x] * (1.0 + 3.0 * cu + 4.5 * cu * cu - usq);
   };
   auto src_of = [&](auto q, int x) DFB_LBM_INLINE {
-    const double F0 = rho[x] * g0, F1 = rho[x] * g1, F2 = rho[x] * g2;
+    const double F0 = fx[x], F1 = fy[x], F2 = fz[x];
     const double uf = ux[x] * F0 + uy[x] * F1 + uz[x] * F2;
     const double cf = kC[q][0] * F0 + kC[q][1] * F1 + kC[q][2] * F2;
     const double cu = kC[q][0] * ux[x] + kC[q][1] * uy[x] + kC[q][2] * uz[x];
@@ -105,7 +136,7 @@ inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const
     std::uint64_t lo = 0, hi = 0;
 #pragma omp simd reduction(+ : lo, hi)
     for (int x = 0; x < len; ++x) {
-      const double d = rho[x], F0 = d * g0, F1 = d * g1, F2 = d * g2;
+      const double d = rho[x], F0 = fx[x], F1 = fy[x], F2 = fz[x];
       const double pxx = P[0][x] + ux[x] * F0, pyy = P[1][x] + uy[x] * F1,
                    pzz = P[2][x] + uz[x] * F2;
       const double pxy = P[3][x] + 0.5 * (ux[x] * F1 + uy[x] * F0);
@@ -118,11 +149,13 @@ inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const
       const double gamma_c = ys / (r.nu_max - r.nu);
       const double gamma = qm <= tau_cap * gamma_c ? qm / tau_cap : (qm - ys / kCs2) / tau_pl;
       double tau = gamma > 0.0 ? qm / gamma : tau_cap;
-      lo += tau < p.tau_min;
-      hi += tau > p.tau_max;
+      bool in_grain = false;  // grain cells keep grain_tau and are not counted
+      if constexpr (kGrains) in_grain = gr.slot[x] >= 0;
+      lo += !in_grain && tau < p.tau_min;
+      hi += !in_grain && tau > p.tau_max;
       tau = tau < p.tau_min ? p.tau_min : (tau > p.tau_max ? p.tau_max : tau);
-      om[x] = 1.0 / tau;
-      omm[x] = 1.0 / (0.5 + p.magic / (tau - 0.5));
+      om[x] = in_grain ? om[x] : 1.0 / tau;
+      omm[x] = in_grain ? omm[x] : 1.0 / (0.5 + p.magic / (tau - 0.5));
     }
     low += lo;
     high += hi;

@@ -43,6 +43,7 @@ void sweep_impl(SweepInput& in) {
   bp.rheology = m.rheology;
   bp.tau_min = m.tau_min;
   bp.tau_max = m.tau_max;
+  bp.grain_omega = 1.0 / m.grain_tau;
   // Scalar update of any liquid or interface cell (walls, gas, outflow, grains, any rheology).
   auto scalar_cell = [&](int x, int y, int z, double& outflow, std::uint64_t& n_low,
                          std::uint64_t& n_high) {
@@ -172,15 +173,12 @@ void sweep_impl(SweepInput& in) {
         dst[q] = fout + q * n + g.index(0, y, z);
         frow[q] = in.flag + srow;
       }
-      // A bulk cell is liquid, not in a grain, away from the x ends, and all its neighbours
+      // A bulk cell is liquid, away from the x ends, and all its neighbours
       // are liquid or interface: plain streaming, vectorized collision.
       auto bulk = [&](int x) {
         if (!row_ok || x < 1 || x > nx - 2) return false;
         const std::size_t idx = g.index(x, y, z);
         if (in.flag[idx] != Cell::kLiquid) return false;
-        if constexpr (kGrains) {
-          if (in.grain_slot[idx] >= 0) return false;
-        }
         bool ok = true;
         for (int q = 1; q < kQ; ++q) ok = ok && is_fluid(frow[q][x - kC[q][0]]);
         return ok;
@@ -190,8 +188,11 @@ void sweep_impl(SweepInput& in) {
           int e = x + 1;
           while (e < nx && e - x < kBlock && bulk(e)) ++e;
           const std::size_t idx = g.index(x, y, z);
-          collide_block<kTrt, kRheo>(src, dst, x, e - x, bp, kFs ? in.rho_out + idx : nullptr,
-                                     kFs ? in.mass + idx : nullptr, low, high);
+          BlockGrains bg;
+          if constexpr (kGrains) bg = {in.grain_slot + idx, in.slot_velocity, in.slot_force};
+          collide_block<kTrt, kRheo, kGrains>(src, dst, x, e - x, bp,
+                                              kFs ? in.rho_out + idx : nullptr,
+                                              kFs ? in.mass + idx : nullptr, low, high, bg);
           x = e;
           continue;
         }

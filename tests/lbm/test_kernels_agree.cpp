@@ -157,3 +157,46 @@ TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
   omp_set_num_threads(2);
   EXPECT_TRUE(same_state(box[0], box[1]));
 }
+
+// Grain cells away from walls take the vectorized bulk path: compare it with the reference too,
+// with the per-slot forces.
+TEST(KernelsAgree, BulkGrainCellsMatchReference) {
+  ModelSpec spec = lattice_spec(0.7, {0, 0, -1e-5});
+  spec.collision = Collision::kTrt;
+  spec.fluid.rheology = RheologyKind::kBingham;
+  spec.fluid.yield_stress = 1e-5;
+  const LatticeModel m = make_lattice_model(spec);
+  State a = full_state(make_grid(14, 12, 12, true, true, true), m);
+  perturb(a);
+  const GrainState grains[2] = {{1, 2.5, {6, 6, 6}, {0.01, -0.005, 0}, {0, 0, 0.004}},
+                                {2, 1.8, {10.5, 5, 7}, {0, 0.01, 0}, {0.003, 0, 0}}};
+  const GrainMap map = map_grains(a.grid, a.flag, Units(1, 1, 1), grains);
+  State b = a;
+  std::vector<Vec3> fa(map.cell.size()), fb(map.cell.size());
+  std::vector<double> other(a.f.size(), 0.0), rho(a.grid.cells());
+  for (int k = 0; k < 8; ++k) {
+    SweepInput in;
+    in.grid = &a.grid;
+    in.model = &m;
+    in.fin = a.f.data();
+    in.fout = other.data();
+    in.flag = a.flag.data();
+    in.wall_tag = a.wall_tag.data();
+    in.wall_velocity = a.wall_velocity.data();
+    in.mass = a.mass.data();
+    in.fill = a.fill.data();
+    in.rho_out = rho.data();
+    in.grain_slot = map.slot_of_cell.data();
+    in.slot_velocity = map.velocity.data();
+    in.slot_force = fa.data();
+    sweep_general(in, {false, true, true});
+    a.f.swap(other);
+    reference_step(b, m, &map, &fb);
+  }
+  EXPECT_LT(max_diff(a.f, b.f), 1e-13);
+  double df = 0;
+  for (std::size_t k = 0; k < fa.size(); ++k)
+    df = std::max({df, std::abs(fa[k].x - fb[k].x), std::abs(fa[k].y - fb[k].y),
+                   std::abs(fa[k].z - fb[k].z)});
+  EXPECT_LT(df, 1e-14);
+}
