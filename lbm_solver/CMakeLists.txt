@@ -7,6 +7,7 @@ add_library(
   physics/free_surface.cpp
   physics/geometry.cpp
   physics/grains.cpp
+  physics/mesh.cpp
   physics/model.cpp
   physics/reference.cpp
   physics/solver.cpp
