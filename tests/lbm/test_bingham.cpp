@@ -67,3 +67,30 @@ TEST(Bingham, PlugWidthPlugSpeedAndFluxMatchAnalytic) {
   EXPECT_NEAR(plug / 2.0, y0, 1.0);
   EXPECT_LT(err, 0.01 * up);
 }
+
+// Herschel-Bulkley with flow index 1 and K = mu_pl is the Bingham law: the plates flow (scalar
+// path, bisection) must reproduce the Bingham one (bulk path, closed form) to 1e-6 of u_p.
+TEST(Bingham, HerschelBulkleyWithUnitIndexReproducesBinghamFlow) {
+  const int n = 16;
+  const double h = n / 2.0, y0 = 3.0, tau_pl = 0.6, nu = (tau_pl - 0.5) * kCs2;
+  const double up = 0.03, g = 2.0 * nu * up / ((h - y0) * (h - y0));
+  auto run = [&](RheologyKind kind) {
+    ModelSpec spec = lattice_spec(tau_pl, {g, 0, 0});
+    spec.collision = Collision::kTrt;
+    spec.fluid.rheology = kind;
+    spec.fluid.yield_stress = g * y0;
+    spec.fluid.consistency = spec.fluid.viscosity;
+    spec.fluid.flow_index = 1.0;
+    spec.tau_max = 30.0;
+    Solver s(full_state(make_grid(1, 1, n, true, true, false), make_lattice_model(spec)), spec);
+    s.advance(12000);  // not fully steady: both laws must agree along the way
+    std::vector<double> u(n);
+    for (int z = 0; z < n; ++z)
+      u[z] = velocity(s.state(), s.model(), s.state().grid.index(0, 0, z)).x;
+    return u;
+  };
+  const std::vector<double> b = run(RheologyKind::kBingham),
+                            hb = run(RheologyKind::kHerschelBulkley);
+  for (int z = 0; z < n; ++z) EXPECT_NEAR(hb[z], b[z], 1e-6 * up) << "z " << z;
+  EXPECT_GT(b[n / 2], 0.5 * up);
+}
