@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <vector>
 
 #include "lbm_solver/physics/geometry.hpp"
@@ -22,6 +23,11 @@ namespace {
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Process CPU time [s] (all threads): on a shared machine wall time includes waiting for a core.
+double cpu_seconds() {
+  return double(std::clock()) / CLOCKS_PER_SEC;
 }
 
 // Best-of-10 triad a = b + s c over 3 x 128 MiB; bytes counted as STREAM does (24 per element,
@@ -55,8 +61,9 @@ ModelSpec lattice_model(double tau, Vec3 g, bool bingham) {
 }
 
 struct Result {
-  double mlups;
+  double mlups;  // per wall-clock second
   double active_fraction;
+  double mlups_cpu = 0;  // per CPU second of one thread (cells / (cpu time / threads))
 };
 
 Result run_box(int n, int steps) {
@@ -72,8 +79,10 @@ Result run_box(int n, int steps) {
   Solver solver(std::move(s), spec);
   solver.advance(2);
   const auto t0 = Clock::now();
+  const double c0 = cpu_seconds();
   solver.advance(steps);
-  return {double(g.cells()) * steps / seconds_since(t0) / 1e6, 1.0};
+  const double work = double(g.cells()) * steps / 1e6;
+  return {work / seconds_since(t0), 1.0, work / ((cpu_seconds() - c0) / omp_get_max_threads())};
 }
 
 Result run_dam(int steps, int grains) {
@@ -97,18 +106,15 @@ Result run_dam(int steps, int grains) {
   solver.advance(20);  // let the column start moving
   long long active = 0;
   const auto t0 = Clock::now();
+  const double c0 = cpu_seconds();
   for (int k = 0; k < steps; ++k) {
-    if (grains > 0) solver.set_grains(gs);         // one coupling window per step
-    const Diagnostics d = solver.diagnostics();    // outside the timed kernel would be fairer,
-    active += d.liquid_cells + d.interface_cells;  // but it is cheap next to a step
+    if (grains > 0) solver.set_grains(gs);  // one coupling window per step
+    for (Cell c : solver.state().flag) active += c == Cell::kLiquid || c == Cell::kInterface;
     solver.advance(1);
   }
-  const double t = seconds_since(t0);
-  // Subtract the diagnostics cost measured separately.
-  const auto t1 = Clock::now();
-  for (int k = 0; k < steps; ++k) (void)solver.diagnostics();
-  const double td = seconds_since(t1);
-  return {double(active) / (t - td) / 1e6, double(active) / steps / double(g.cells())};
+  const double t = seconds_since(t0), c = cpu_seconds() - c0;
+  return {double(active) / t / 1e6, double(active) / steps / double(g.cells()),
+          double(active) / (c / omp_get_max_threads()) / 1e6};
 }
 
 }  // namespace
@@ -134,21 +140,24 @@ int main(int argc, char** argv) {
     std::printf("threads %d: triad %.1f GB/s -> roofline %.0f MLUPS\n", threads, bw, roof);
     if (!only || only == 'a') {
       const Result a = run_box(box_n, box_steps);
-      std::printf("  (a) plain BGK box %dx%dx%d      : %7.1f MLUPS (%.0f %% of roofline)\n", box_n,
-                  box_n, box_n / 2, a.mlups, 100 * a.mlups / roof);
+      std::printf(
+          "  (a) plain BGK box %dx%dx%d      : %7.1f MLUPS (%.0f %% of roofline), %.1f per CPU s\n",
+          box_n, box_n, box_n / 2, a.mlups, 100 * a.mlups / roof, a.mlups_cpu);
     }
     double b_mlups = 0;
     if (!only || only == 'b') {
       const Result b = run_dam(dam_steps, 0);
       b_mlups = b.mlups;
       std::printf(
-          "  (b) FS Bingham dam break        : %7.1f MLUPS of active cells (%.0f %% active)\n",
-          b.mlups, 100 * b.active_fraction);
+          "  (b) FS Bingham dam break        : %7.1f MLUPS of active cells (%.0f %% active), "
+          "%.1f per CPU s\n",
+          b.mlups, 100 * b.active_fraction, b.mlups_cpu);
     }
     if (!only || only == 'c') {
       const Result c = run_dam(dam_steps, 1000);
       std::printf("  (c) dam break + 1000 grains     : %7.1f MLUPS of active cells", c.mlups);
       if (b_mlups > 0) std::printf(" (%.0f %% of b)", 100 * c.mlups / b_mlups);
+      std::printf(", %.1f per CPU s", c.mlups_cpu);
       std::printf("\n");
     }
   }
