@@ -45,8 +45,10 @@ void sweep_impl(SweepInput& in) {
   bp.tau_max = m.tau_max;
   bp.grain_omega = 1.0 / m.grain_tau;
   // Scalar update of any liquid or interface cell (walls, gas, outflow, grains, any rheology).
-  auto scalar_cell = [&](int x, int y, int z, double& outflow, std::uint64_t& n_low,
-                         std::uint64_t& n_high) {
+  // rowbase[q]: index of cell 0 of the source row of direction q, or kNoRow beyond a closed face.
+  constexpr std::size_t kNoRow = ~std::size_t(0);
+  auto scalar_cell = [&](int x, int y, int z, const std::size_t* rowbase, double& outflow,
+                         std::uint64_t& n_low, std::uint64_t& n_high) {
     const std::size_t idx = g.index(x, y, z);
     const Cell self = in.flag[idx];
     if (!is_fluid(self)) return;
@@ -58,14 +60,12 @@ void sweep_impl(SweepInput& in) {
     for (int q = 0; q < kQ; ++q) {
       const int o = opposite(q);
       const int sx = tx[std::size_t(1 - kC[q][0]) * nx + x];
-      const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
-      const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
       const double out_q = fin[o * n + idx];  // leaves towards the source cell
-      if (sx < 0 || sy < 0 || sz < 0) {
+      if (sx < 0 || rowbase[q] == kNoRow) {
         f[q] = out_q;
         continue;
       }
-      const std::size_t nb = g.index(sx, sy, sz);
+      const std::size_t nb = rowbase[q] + std::size_t(sx);
       const Cell c = in.flag[nb];
       if (c == Cell::kWall) {
         const Vec3 uw = in.wall_velocity[in.wall_tag[nb]];
@@ -163,12 +163,14 @@ void sweep_impl(SweepInput& in) {
       const double* src[kQ];
       double* dst[kQ];
       const Cell* frow[kQ];
+      std::size_t rowbase[kQ];
       bool row_ok = kBulkOk;
       for (int q = 0; q < kQ; ++q) {
         const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
         const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
         row_ok = row_ok && sy >= 0 && sz >= 0;
         const std::size_t srow = g.index(0, sy < 0 ? 0 : sy, sz < 0 ? 0 : sz);
+        rowbase[q] = sy >= 0 && sz >= 0 ? srow : kNoRow;
         src[q] = fin + q * n + srow;
         dst[q] = fout + q * n + g.index(0, y, z);
         frow[q] = in.flag + srow;
@@ -196,7 +198,7 @@ void sweep_impl(SweepInput& in) {
           x = e;
           continue;
         }
-        scalar_cell(x, y, z, outflow, low, high);
+        scalar_cell(x, y, z, rowbase, outflow, low, high);
         ++x;
       }
       if (in.row_outflow) in.row_outflow[std::size_t(y) + std::size_t(ny) * z] = outflow;
