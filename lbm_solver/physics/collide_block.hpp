@@ -23,7 +23,12 @@ inline constexpr int kBlock = 32;
 
 // Compile-time loop: body(std::integral_constant<int, q>) for q = 0..N-1 as straight-line code
 // (a runtime q loop inside the x loop gets vectorized as gathers instead).
+// Forced inlining keeps the fused loops straight-line; sanitizer builds skip it (compile time).
+#ifdef DFB_LBM_NO_FORCE_INLINE
+#define DFB_LBM_INLINE
+#else
 #define DFB_LBM_INLINE __attribute__((always_inline))
+#endif
 
 template <int N, class F, int... Q>
 inline DFB_LBM_INLINE void static_for_impl(F&& body, std::integer_sequence<int, Q...>) {
