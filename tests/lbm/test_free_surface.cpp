@@ -81,3 +81,25 @@ TEST(FreeSurface, DamBreakSpreadsAndConservesMass) {
   EXPECT_GT(front - w, 0.2 * ritter);
   EXPECT_LT(front - w, 1.05 * ritter);
 }
+
+// A dam break draining through an outflow layer: the free-surface mass bookkeeping plus the
+// counted outflow stays equal to the initial mass.
+TEST(FreeSurface, DamBreakThroughOutflowCountsTheMassThatLeaves) {
+  const double g = 2e-4;
+  ModelSpec spec = lattice_spec(0.6, {0, 0, -g});
+  spec.collision = Collision::kTrt;
+  const LatticeModel m = make_lattice_model(spec);
+  State st(make_grid(28, 3, 14, false, true, false));
+  mark_outflow(st, box_region({27, -1, -1}, {29, 4, 15}));
+  fill_region(st, box_region({0, -1, 0}, {10, 4, 10}));
+  finalize_fluid(st, m, true);
+  Solver s(st, spec);
+  const double m0 = lattice_mass(s.state());
+  s.advance(1500);
+  const double out = s.state().outflow_mass, m1 = lattice_mass(s.state());
+  std::printf("outflow dam break: %.1f %% of the mass left, balance error %.2e\n", 100 * out / m0,
+              (m1 + out - m0) / m0);
+  EXPECT_GT(out, 0.01 * m0);  // measured 2 % after 1500 steps
+  EXPECT_NEAR(m1 + out, m0, 1e-10 * m0);
+  EXPECT_FALSE(s.check().has_value());
+}
