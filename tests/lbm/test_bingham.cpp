@@ -11,7 +11,7 @@
 using namespace dfb::lbm;
 using namespace dfb::lbm::test;
 
-TEST(Bingham, PlugWidthPlugSpeedAndFluxMatchAnalytic) {
+TEST(lbm_Bingham, PlugWidthPlugSpeedAndFluxMatchAnalytic) {
   const int n = 24;
   const double h = n / 2.0, y0 = 4.0, tau_pl = 0.6, nu = (tau_pl - 0.5) * kCs2;
   const double up = 0.05, g = 2.0 * nu * up / ((h - y0) * (h - y0)), sy = g * y0;
@@ -70,7 +70,7 @@ TEST(Bingham, PlugWidthPlugSpeedAndFluxMatchAnalytic) {
 
 // Herschel-Bulkley with flow index 1 and K = mu_pl is the Bingham law: the plates flow (scalar
 // path, bisection) must reproduce the Bingham one (bulk path, closed form) to 1e-6 of u_p.
-TEST(Bingham, HerschelBulkleyWithUnitIndexReproducesBinghamFlow) {
+TEST(lbm_Bingham, HerschelBulkleyWithUnitIndexReproducesBinghamFlow) {
   const int n = 16;
   const double h = n / 2.0, y0 = 3.0, tau_pl = 0.6, nu = (tau_pl - 0.5) * kCs2;
   const double up = 0.03, g = 2.0 * nu * up / ((h - y0) * (h - y0));

@@ -9,7 +9,7 @@
 using namespace dfb::lbm;
 using namespace dfb::lbm::test;
 
-TEST(Boundaries, CouetteFlowUnderMovingLidIsLinear) {
+TEST(lbm_Boundaries, CouetteFlowUnderMovingLidIsLinear) {
   const int n = 12;
   const double lid = 0.02;
   const ModelSpec spec = lattice_spec(0.9);
@@ -31,7 +31,7 @@ TEST(Boundaries, CouetteFlowUnderMovingLidIsLinear) {
   EXPECT_LT(err, 1e-6 * lid);
 }
 
-TEST(Boundaries, OutflowMassIsCountedExactly) {
+TEST(lbm_Boundaries, OutflowMassIsCountedExactly) {
   const ModelSpec spec = lattice_spec(0.7, {2e-5, 0, 0});
   const LatticeModel m = make_lattice_model(spec);
   State st(make_grid(20, 4, 6, false, true, false));

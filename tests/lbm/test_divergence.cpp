@@ -10,14 +10,14 @@ using namespace dfb::lbm;
 using namespace dfb::lbm::test;
 using ::testing::HasSubstr;
 
-TEST(Divergence, HealthyStateReportsNothing) {
+TEST(lbm_Divergence, HealthyStateReportsNothing) {
   const ModelSpec spec = lattice_spec(0.8);
   Solver s(full_state(make_grid(6, 5, 4, true, true, true), make_lattice_model(spec)), spec);
   s.advance(3);
   EXPECT_FALSE(s.check().has_value());
 }
 
-TEST(Divergence, NanIsReportedWithCellAndStep) {
+TEST(lbm_Divergence, NanIsReportedWithCellAndStep) {
   const ModelSpec spec = lattice_spec(0.8);
   const LatticeModel m = make_lattice_model(spec);
   State st = full_state(make_grid(6, 5, 4, true, true, true), m);
@@ -31,7 +31,7 @@ TEST(Divergence, NanIsReportedWithCellAndStep) {
   EXPECT_THAT(d->message, HasSubstr("step 42"));
 }
 
-TEST(Divergence, SpeedAndNegativeDensityAndMassDrift) {
+TEST(lbm_Divergence, SpeedAndNegativeDensityAndMassDrift) {
   const ModelSpec spec = lattice_spec(0.8);
   const LatticeModel m = make_lattice_model(spec);
   State st = full_state(make_grid(6, 5, 4, true, true, true), m);

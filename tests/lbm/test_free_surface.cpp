@@ -10,7 +10,7 @@
 using namespace dfb::lbm;
 using namespace dfb::lbm::test;
 
-TEST(FreeSurface, StillWaterIsHydrostaticAndConservesMass) {
+TEST(lbm_FreeSurface, StillWaterIsHydrostaticAndConservesMass) {
   const double g = 1e-4;
   const ModelSpec spec = lattice_spec(0.8, {0, 0, -g});
   const LatticeModel m = make_lattice_model(spec);
@@ -40,7 +40,7 @@ TEST(FreeSurface, StillWaterIsHydrostaticAndConservesMass) {
   EXPECT_FALSE(s.check().has_value());
 }
 
-TEST(FreeSurface, DamBreakSpreadsAndConservesMass) {
+TEST(lbm_FreeSurface, DamBreakSpreadsAndConservesMass) {
   const double g = 1e-4;
   const int nx = 48, w = 12, h = 16;
   ModelSpec spec = lattice_spec(0.6, {0, 0, -g});
@@ -84,7 +84,7 @@ TEST(FreeSurface, DamBreakSpreadsAndConservesMass) {
 
 // A dam break draining through an outflow layer: the free-surface mass bookkeeping plus the
 // counted outflow stays equal to the initial mass.
-TEST(FreeSurface, DamBreakThroughOutflowCountsTheMassThatLeaves) {
+TEST(lbm_FreeSurface, DamBreakThroughOutflowCountsTheMassThatLeaves) {
   const double g = 2e-4;
   ModelSpec spec = lattice_spec(0.6, {0, 0, -g});
   spec.collision = Collision::kTrt;

@@ -35,7 +35,7 @@ Vec3 fluid_momentum(const State& s) {
 
 }  // namespace
 
-TEST(Grains, GrainHeldInStreamFeelsDragDownstream) {
+TEST(lbm_Grains, GrainHeldInStreamFeelsDragDownstream) {
   const ModelSpec spec = lattice_spec(0.8);
   Solver s(uniform_stream(make_lattice_model(spec), 16, {0.02, 0, 0}), spec);
   const GrainState g{11, 3.0, {8, 8, 8}, {}, {}};
@@ -49,7 +49,7 @@ TEST(Grains, GrainHeldInStreamFeelsDragDownstream) {
   }
 }
 
-TEST(Grains, FluidInsideMovingGrainTakesTheGrainVelocity) {
+TEST(lbm_Grains, FluidInsideMovingGrainTakesTheGrainVelocity) {
   const ModelSpec spec = lattice_spec(0.8);
   Solver s(uniform_stream(make_lattice_model(spec), 16, {}), spec);
   const GrainState g{1, 3.0, {8, 8, 8}, {0, 0.02, 0}, {}};
@@ -62,7 +62,7 @@ TEST(Grains, FluidInsideMovingGrainTakesTheGrainVelocity) {
   EXPECT_LT(s.window_loads()[0].force.y, 0.0);
 }
 
-TEST(Grains, SpinningGrainFeelsResistingTorque) {
+TEST(lbm_Grains, SpinningGrainFeelsResistingTorque) {
   const ModelSpec spec = lattice_spec(0.8);
   Solver s(uniform_stream(make_lattice_model(spec), 16, {}), spec);
   const GrainState g{1, 3.5, {8, 8, 8}, {}, {0, 0, 0.01}};
@@ -75,7 +75,7 @@ TEST(Grains, SpinningGrainFeelsResistingTorque) {
 }
 
 // Newton's third law: what the fluid gains, the grain loses (SI, dx = 0.01 m, dt = 1e-3 s).
-TEST(Grains, FluidMomentumChangeEqualsMinusGrainImpulse) {
+TEST(lbm_Grains, FluidMomentumChangeEqualsMinusGrainImpulse) {
   ModelSpec spec;
   spec.units = Units(0.01, 1e-3, 1000.0);
   spec.fluid.viscosity = 1000.0 * 0.3 * kCs2 * 0.01 * 0.01 / 1e-3;  // tau = 0.8

@@ -64,7 +64,7 @@ void run_general(State& s, const LatticeModel& m, const SweepFeatures& ft, int s
 
 }  // namespace
 
-TEST(KernelsAgree, PlainBoxMatchesReferenceBgkAndTrt) {
+TEST(lbm_KernelsAgree, PlainBoxMatchesReferenceBgkAndTrt) {
   for (Collision c : {Collision::kBgk, Collision::kTrt}) {
     ModelSpec spec = lattice_spec(0.7, {1e-5, -2e-5, 3e-5});
     spec.collision = c;
@@ -82,7 +82,7 @@ TEST(KernelsAgree, PlainBoxMatchesReferenceBgkAndTrt) {
   }
 }
 
-TEST(KernelsAgree, GeneralMatchesPlainBoxOnPeriodicBox) {
+TEST(lbm_KernelsAgree, GeneralMatchesPlainBoxOnPeriodicBox) {
   const LatticeModel m = make_lattice_model(lattice_spec(0.9, {0, 1e-5, 0}));
   State a = full_state(make_grid(9, 6, 4, true, true, true), m);
   perturb(a);
@@ -96,7 +96,7 @@ TEST(KernelsAgree, GeneralMatchesPlainBoxOnPeriodicBox) {
   EXPECT_LT(max_diff(a.f, b.f), 1e-13);
 }
 
-TEST(KernelsAgree, GeneralMatchesReferenceWithWallsMovingLidBinghamTrtAndGrain) {
+TEST(lbm_KernelsAgree, GeneralMatchesReferenceWithWallsMovingLidBinghamTrtAndGrain) {
   ModelSpec spec = lattice_spec(0.6, {2e-5, 0, -1e-5});
   spec.collision = Collision::kTrt;
   spec.fluid.rheology = RheologyKind::kBingham;
@@ -120,7 +120,7 @@ TEST(KernelsAgree, GeneralMatchesReferenceWithWallsMovingLidBinghamTrtAndGrain) 
   EXPECT_LT(max_diff(a.f, b.f), 1e-13);
 }
 
-TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
+TEST(lbm_Determinism, BitIdenticalForOneAndTwoThreads) {
   ModelSpec spec = lattice_spec(0.6, {0, 0, -2e-4});
   spec.fluid.rheology = RheologyKind::kBingham;
   spec.fluid.yield_stress = 1e-5;
@@ -160,7 +160,7 @@ TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
 
 // Grain cells away from walls take the vectorized bulk path: compare it with the reference too,
 // with the per-slot forces.
-TEST(KernelsAgree, BulkGrainCellsMatchReference) {
+TEST(lbm_KernelsAgree, BulkGrainCellsMatchReference) {
   ModelSpec spec = lattice_spec(0.7, {0, 0, -1e-5});
   spec.collision = Collision::kTrt;
   spec.fluid.rheology = RheologyKind::kBingham;

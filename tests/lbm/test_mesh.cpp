@@ -23,7 +23,7 @@ std::vector<Triangle> cube(Vec3 lo, Vec3 hi) {
 
 }  // namespace
 
-TEST(Mesh, CubeMeshVoxelizesLikeTheBox) {
+TEST(lbm_Mesh, CubeMeshVoxelizesLikeTheBox) {
   Grid g = make_grid(12, 10, 9, false, false, false);
   g.dx = 0.5;
   const Vec3 lo{1.0, 1.5, 0.5}, hi{4.0, 3.5, 3.0};  // on cell faces

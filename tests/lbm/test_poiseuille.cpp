@@ -34,7 +34,7 @@ double poiseuille_error(int n, double tau, Collision c) {
 
 // BGK with half-way bounce-back is second order in dx at fixed tau: the error ratio between
 // successive halvings must be close to 4 (order > 1.8 allows for the residual transient).
-TEST(Poiseuille, BgkConvergesSecondOrderInDx) {
+TEST(lbm_Poiseuille, BgkConvergesSecondOrderInDx) {
   const double e8 = poiseuille_error(8, 0.8, Collision::kBgk);
   const double e16 = poiseuille_error(16, 0.8, Collision::kBgk);
   const double e32 = poiseuille_error(32, 0.8, Collision::kBgk);
@@ -48,7 +48,7 @@ TEST(Poiseuille, BgkConvergesSecondOrderInDx) {
 
 // TRT with Lambda = 3/16 puts the bounce-back wall exactly half-way: the parabola is exact
 // even on 8 cells (limited only by the steady-state residual).
-TEST(Poiseuille, TrtMagicParameterIsExact) {
+TEST(lbm_Poiseuille, TrtMagicParameterIsExact) {
   EXPECT_LT(poiseuille_error(8, 0.8, Collision::kTrt), 1e-8);
   EXPECT_LT(poiseuille_error(8, 1.5, Collision::kTrt), 1e-8);
 }
@@ -88,7 +88,7 @@ double pipe_flux_error(int r) {
 // Staircase walls make the pipe at best first order (measured: 2.5 %, 2.2 %, 1.9 % for
 // r = 4, 8, 12 against the equal-area radius); asserted: the error shrinks under refinement
 // and stays below 2.5 %.
-TEST(Poiseuille, PipeFluxApproachesHagenPoiseuille) {
+TEST(lbm_Poiseuille, PipeFluxApproachesHagenPoiseuille) {
   const double e4 = pipe_flux_error(4), e8 = pipe_flux_error(8), e12 = pipe_flux_error(12);
   std::printf("pipe flux errors r=4: %.3e r=8: %.3e r=12: %.3e\n", e4, e8, e12);
   EXPECT_LT(e8, e4);

@@ -10,7 +10,7 @@
 
 using namespace dfb::lbm;
 
-TEST(ReferenceScene, CoarseHalfPipeBinghamReleaseRunsAndConservesMass) {
+TEST(lbm_ReferenceScene, CoarseHalfPipeBinghamReleaseRunsAndConservesMass) {
   const double dx = 0.25;
   TimeStepInputs ts;
   ts.dx = dx;

@@ -7,7 +7,7 @@
 using namespace dfb::lbm;
 using namespace dfb::lbm::test;
 
-TEST(Restart, SaveRestoreContinueIsBitIdentical) {
+TEST(lbm_Restart, SaveRestoreContinueIsBitIdentical) {
   ModelSpec spec = lattice_spec(0.6, {1e-4, 0, -2e-4});
   spec.fluid.rheology = RheologyKind::kBingham;
   spec.fluid.yield_stress = 1e-5;

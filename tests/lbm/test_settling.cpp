@@ -34,7 +34,7 @@ void couple(Solver& solver, FreeGrain& g, Vec3 extra) {
 
 }  // namespace
 
-TEST(Settling, GrainPulledThroughStillFluidIsDecelerated) {
+TEST(lbm_Settling, GrainPulledThroughStillFluidIsDecelerated) {
   const ModelSpec spec = lattice_spec(0.8);
   Solver solver(full_state(make_grid(24, 16, 16, true, true, true), make_lattice_model(spec)),
                 spec);
@@ -56,7 +56,7 @@ TEST(Settling, GrainPulledThroughStillFluidIsDecelerated) {
   EXPECT_GT(g.s.velocity.x, 0.0);
 }
 
-TEST(Settling, SettlingGrainReachesTerminalVelocity) {
+TEST(lbm_Settling, SettlingGrainReachesTerminalVelocity) {
   const int nx = 16, ny = 16, nz = 48;
   const double r = 3.0, vol = 4.0 / 3.0 * M_PI * r * r * r, rho_ratio = 3.0, g = 2e-5;
   const double weight = (rho_ratio - 1.0) * vol * g;  // submerged weight (buoyancy added here)

@@ -47,7 +47,7 @@ double measured_viscosity(double tau, Collision c) {
 
 }  // namespace
 
-TEST(TaylorGreen, ViscosityWithinOnePercentBgk) {
+TEST(lbm_TaylorGreen, ViscosityWithinOnePercentBgk) {
   for (double tau : {0.6, 0.8, 1.2}) {
     const double nu = (tau - 0.5) * kCs2, m = measured_viscosity(tau, Collision::kBgk);
     std::printf("Taylor-Green BGK tau=%.2f: nu measured %.6f expected %.6f (%.3f %%)\n", tau, m, nu,
@@ -56,7 +56,7 @@ TEST(TaylorGreen, ViscosityWithinOnePercentBgk) {
   }
 }
 
-TEST(TaylorGreen, ViscosityWithinOnePercentTrt) {
+TEST(lbm_TaylorGreen, ViscosityWithinOnePercentTrt) {
   const double tau = 0.7, nu = (tau - 0.5) * kCs2;
   EXPECT_NEAR(measured_viscosity(tau, Collision::kTrt), nu, 0.01 * nu);
 }

@@ -12,7 +12,7 @@
 using namespace dfb::lbm;
 using ::testing::HasSubstr;
 
-TEST(Units, ConvertsBackAndForth) {
+TEST(lbm_Units, ConvertsBackAndForth) {
   const Units u(0.1, 1e-3, 1500.0);
   EXPECT_DOUBLE_EQ(u.velocity_to_lattice(10.0), 0.1);
   EXPECT_DOUBLE_EQ(u.velocity_to_si(0.1), 10.0);
@@ -23,7 +23,7 @@ TEST(Units, ConvertsBackAndForth) {
   EXPECT_DOUBLE_EQ(u.force_to_si(1.0), 1500.0 * 1e-4 / 1e-6);
 }
 
-TEST(Units, RejectsNonPositiveWithName) {
+TEST(lbm_Units, RejectsNonPositiveWithName) {
   try {
     Units(0.1, -1.0, 1000.0);
     FAIL();
@@ -33,7 +33,7 @@ TEST(Units, RejectsNonPositiveWithName) {
   }
 }
 
-TEST(TimeStep, MachBoundBindsByDefault) {
+TEST(lbm_TimeStep, MachBoundBindsByDefault) {
   TimeStepInputs in;
   in.dx = 0.1;
   in.top_speed = 10.0;
@@ -42,7 +42,7 @@ TEST(TimeStep, MachBoundBindsByDefault) {
   EXPECT_NEAR(c.dt * 10.0 / 0.1, 0.1 * std::sqrt(1.0 / 3.0), 1e-12);  // u_lat = Ma c_s
 }
 
-TEST(TimeStep, ReportsGravityAndTauLimits) {
+TEST(lbm_TimeStep, ReportsGravityAndTauLimits) {
   TimeStepInputs in;
   in.dx = 0.1;
   in.top_speed = 0.01;  // slow: Mach bound is loose
@@ -51,7 +51,7 @@ TEST(TimeStep, ReportsGravityAndTauLimits) {
   EXPECT_EQ(choose_time_step(in).limit, "tau_max");
 }
 
-TEST(Model, NewtonianTauOutOfRangeIsRefusedWithAdvice) {
+TEST(lbm_Model, NewtonianTauOutOfRangeIsRefusedWithAdvice) {
   ModelSpec s;
   s.units = Units(0.1, 1e-4, 1000.0);
   s.fluid.viscosity = 1e-3;  // water: tau = 0.5 + 3e-8, too close to 1/2
@@ -64,7 +64,7 @@ TEST(Model, NewtonianTauOutOfRangeIsRefusedWithAdvice) {
   }
 }
 
-TEST(Model, GravityTooLargeIsNamed) {
+TEST(lbm_Model, GravityTooLargeIsNamed) {
   ModelSpec s;
   s.units = Units(0.01, 0.01, 1000.0);
   s.fluid.viscosity = 1000.0 * 0.1 * 0.01 * 0.01 / 0.01;
@@ -81,7 +81,7 @@ TEST(Model, GravityTooLargeIsNamed) {
       std::invalid_argument);
 }
 
-TEST(Lattice, EquilibriumHasTheRightMoments) {
+TEST(lbm_Lattice, EquilibriumHasTheRightMoments) {
   const double u[3] = {0.05, -0.02, 0.01};
   double feq[kQ], rho, j[3];
   equilibrium(1.3, u, feq);
@@ -98,7 +98,7 @@ TEST(Lattice, EquilibriumHasTheRightMoments) {
   EXPECT_NEAR(pxx, 1.3 * (kCs2 + u[0] * u[0]), 1e-14);
 }
 
-TEST(Lattice, GuoSourceAddsForceMomentumOnly) {
+TEST(lbm_Lattice, GuoSourceAddsForceMomentumOnly) {
   const double u[3] = {0.03, 0.0, -0.01}, F[3] = {1e-4, -2e-4, 3e-4};
   double s[kQ], rho, j[3];
   guo_source(u, F, s);
@@ -107,7 +107,7 @@ TEST(Lattice, GuoSourceAddsForceMomentumOnly) {
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(j[a], F[a], 1e-18);
 }
 
-TEST(Lattice, BgkAndTrtConserveMassAndGainForceMomentum) {
+TEST(lbm_Lattice, BgkAndTrtConserveMassAndGainForceMomentum) {
   double f[kQ], g[kQ], feq[kQ], s[kQ];
   for (int q = 0; q < kQ; ++q) f[q] = g[q] = kW[q] * (1.0 + 0.01 * q);
   double rho, j[3];
@@ -127,7 +127,7 @@ TEST(Lattice, BgkAndTrtConserveMassAndGainForceMomentum) {
   }
 }
 
-TEST(Rheology, BinghamTauSolvesTheBiViscousLawExactly) {
+TEST(lbm_Rheology, BinghamTauSolvesTheBiViscousLawExactly) {
   Rheology r;
   r.kind = RheologyKind::kBingham;
   r.nu = 0.05;
@@ -143,7 +143,7 @@ TEST(Rheology, BinghamTauSolvesTheBiViscousLawExactly) {
   }
 }
 
-TEST(Rheology, HerschelBulkleyWithUnitIndexMatchesBingham) {
+TEST(lbm_Rheology, HerschelBulkleyWithUnitIndexMatchesBingham) {
   Rheology b;
   b.kind = RheologyKind::kBingham;
   b.nu = 0.05;
