@@ -26,6 +26,8 @@ void check(const GrainState& g, std::set<std::int64_t>& ids) {
 
 void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
                 std::span<const GrainState> grains, GrainMap& map) {
+  std::set<std::int64_t> ids;
+  for (const GrainState& g : grains) check(g, ids);  // all checks before `map` changes
   if (map.slot_of_cell.size() != grid.cells()) {
     map.slot_of_cell.assign(grid.cells(), -1);
   } else {
@@ -36,19 +38,23 @@ void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& un
   map.arm.clear();
   map.velocity.clear();
   std::vector<double> best;  // per slot: squared distance to its grain centre
-  std::set<std::int64_t> ids;
   for (std::size_t gi = 0; gi < grains.size(); ++gi) {
     const GrainState& g = grains[gi];
-    check(g, ids);
     const double dx = grid.dx;
-    auto lo = [&](double c, double o) { return int(std::floor((c - g.radius - o) / dx - 0.5)); };
-    auto hi = [&](double c, double o) { return int(std::ceil((c + g.radius - o) / dx - 0.5)); };
-    const int x0 = std::max(0, lo(g.position.x, grid.origin.x));
-    const int x1 = std::min(grid.nx - 1, hi(g.position.x, grid.origin.x));
-    const int y0 = std::max(0, lo(g.position.y, grid.origin.y));
-    const int y1 = std::min(grid.ny - 1, hi(g.position.y, grid.origin.y));
-    const int z0 = std::max(0, lo(g.position.z, grid.origin.z));
-    const int z1 = std::min(grid.nz - 1, hi(g.position.z, grid.origin.z));
+    // Cell range of the bounding box, clamped in floating point before the cast (a grain far
+    // outside the grid must not overflow an int).
+    auto lo = [&](double c, double o, int n) {
+      return int(std::clamp(std::floor((c - g.radius - o) / dx - 0.5), 0.0, double(n)));
+    };
+    auto hi = [&](double c, double o, int n) {
+      return int(std::clamp(std::ceil((c + g.radius - o) / dx - 0.5), -1.0, double(n - 1)));
+    };
+    const int x0 = lo(g.position.x, grid.origin.x, grid.nx);
+    const int x1 = hi(g.position.x, grid.origin.x, grid.nx);
+    const int y0 = lo(g.position.y, grid.origin.y, grid.ny);
+    const int y1 = hi(g.position.y, grid.origin.y, grid.ny);
+    const int z0 = lo(g.position.z, grid.origin.z, grid.nz);
+    const int z1 = hi(g.position.z, grid.origin.z, grid.nz);
     for (int z = z0; z <= z1; ++z)
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {

@@ -42,7 +42,8 @@ struct GrainMap {
 // Validates every grain (finite values, radius > 0, unique ids) and voxelizes: a cell belongs to
 // the grain whose centre is nearest among those containing the cell centre (ties: the earlier
 // grain). Wall and outflow cells are skipped. Throws std::invalid_argument naming the grain id
-// and the bad field. Reuses `map` (cost proportional to the covered cells, not the grid).
+// and the bad field, leaving `map` unchanged. Reuses `map` (cost proportional to the covered
+// cells, not the grid).
 void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
                 std::span<const GrainState> grains, GrainMap& map);
 

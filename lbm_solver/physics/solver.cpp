@@ -53,8 +53,8 @@ void Solver::restore(const State& s) {
 }
 
 void Solver::set_grains(std::span<const GrainState> grains) {
+  map_grains(state_.grid, state_.flag, units_, grains, map_);  // validates first, may throw
   grains_.assign(grains.begin(), grains.end());
-  map_grains(state_.grid, state_.flag, units_, grains, map_);
   slot_force_.assign(map_.cell.size(), Vec3{});
   force_sum_.assign(grains_.size(), Vec3{});
   torque_sum_.assign(grains_.size(), Vec3{});

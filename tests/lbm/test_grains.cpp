@@ -94,3 +94,23 @@ TEST(lbm_Grains, FluidMomentumChangeEqualsMinusGrainImpulse) {
               1e-9 * std::abs(l.force.y * steps * s.units().dt()));
   EXPECT_GT(l.force.x, 0.0);  // the grain is at rest in x in a +x stream: dragged along
 }
+
+TEST(lbm_Grains, InvalidOrFarAwayGrainsAreHandled) {
+  const ModelSpec spec = lattice_spec(0.8);
+  Solver s(uniform_stream(make_lattice_model(spec), 8, {}), spec);
+  const GrainState far{4, 1.0, {1e300, -1e300, 4}, {}, {}};
+  s.set_grains(std::span(&far, 1));  // covers no cell
+  s.advance(1);
+  EXPECT_EQ(s.window_loads()[0].force.x, 0.0);
+  const GrainState bad{9, -1.0, {4, 4, 4}, {}, {}};
+  try {
+    s.set_grains(std::span(&bad, 1));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("grain id 9"), std::string::npos);
+  }
+  const GrainState twice[2] = {{1, 1.0, {2, 2, 2}, {}, {}}, {1, 1.0, {5, 5, 5}, {}, {}}};
+  EXPECT_THROW(s.set_grains(twice), std::invalid_argument);
+  s.advance(1);  // the previous (valid) window is intact
+  EXPECT_EQ(s.window_loads().size(), 1u);
+}
