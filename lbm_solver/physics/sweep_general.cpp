@@ -34,7 +34,8 @@ void sweep_impl(SweepInput& in) {
   const double* fin = in.fin;
   double* fout = in.fout;
   std::uint64_t low = 0, high = 0;
-  const bool kBulkOk = !kRheo || m.rheology.kind == RheologyKind::kBingham;
+  // The vectorized block evaluates Bingham only; Herschel-Bulkley cells all take the scalar path.
+  const bool bulk_allowed = !kRheo || m.rheology.kind == RheologyKind::kBingham;
   BlockParams bp;
   for (int a = 0; a < 3; ++a) bp.g[a] = m.g[a];
   bp.omega = 1.0 / m.tau0;
@@ -164,7 +165,7 @@ void sweep_impl(SweepInput& in) {
       double* dst[kQ];
       const Cell* frow[kQ];
       std::size_t rowbase[kQ];
-      bool row_ok = kBulkOk;
+      bool row_ok = bulk_allowed;
       for (int q = 0; q < kQ; ++q) {
         const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
         const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
