@@ -39,6 +39,19 @@ inline DFB_LBM_INLINE void static_for(F&& body) {
   static_for_impl<N>(body, std::make_integer_sequence<int, N>{});
 }
 
+// c_q . (a, b, c) with the zero components of c_q dropped at compile time (0.0 * v cannot be
+// folded without -ffast-math).
+template <int Q>
+inline DFB_LBM_INLINE double cdot(double a, double b, double c) {
+  double r = 0.0;
+  if constexpr (kC[Q][0] != 0) r = kC[Q][0] > 0 ? a : -a;
+  if constexpr (kC[Q][1] != 0)
+    r = kC[Q][0] == 0 ? (kC[Q][1] > 0 ? b : -b) : (kC[Q][1] > 0 ? r + b : r - b);
+  if constexpr (kC[Q][2] != 0)
+    r = (kC[Q][0] == 0 && kC[Q][1] == 0) ? (kC[Q][2] > 0 ? c : -c) : (kC[Q][2] > 0 ? r + c : r - c);
+  return r;
+}
+
 struct BlockParams {
   double g[3] = {0, 0, 0};
   double omega = 1.0;    // Newtonian 1/tau
@@ -69,6 +82,7 @@ inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const
   alignas(64) double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock];
   alignas(64) double om[kBlock], omm[kBlock];
   alignas(64) double fx[kBlock], fy[kBlock], fz[kBlock];  // force density F
+  alignas(64) double usq[kBlock], uf[kBlock];             // 3/2 u.u and u.F, per cell
   const double g0 = p.g[0], g1 = p.g[1], g2 = p.g[2];
 #pragma omp simd
   for (int x = 0; x < len; ++x) {
@@ -107,46 +121,42 @@ inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const
       omm[x] = 1.0 / (0.5 + p.magic / (1.0 / p.grain_omega - 0.5));
     }
   }
-  auto feq_of = [&](auto q, int x) DFB_LBM_INLINE {
-    const double cu = kC[q][0] * ux[x] + kC[q][1] * uy[x] + kC[q][2] * uz[x];
-    const double usq = 1.5 * (ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x]);
-    return kW[q] * rho[x] * (1.0 + 3.0 * cu + 4.5 * cu * cu - usq);
-  };
-  auto src_of = [&](auto q, int x) DFB_LBM_INLINE {
-    const double F0 = fx[x], F1 = fy[x], F2 = fz[x];
-    const double uf = ux[x] * F0 + uy[x] * F1 + uz[x] * F2;
-    const double cf = kC[q][0] * F0 + kC[q][1] * F1 + kC[q][2] * F2;
-    const double cu = kC[q][0] * ux[x] + kC[q][1] * uy[x] + kC[q][2] * uz[x];
-    return kW[q] * (3.0 * (cf - uf) + 9.0 * cu * cf);
-  };
-  if constexpr (kRheo) {
-    alignas(64) double P[6][kBlock] = {};
-    static_for<kQ>([&](auto q) DFB_LBM_INLINE {
-      if constexpr (q != 0) {
 #pragma omp simd
-        for (int x = 0; x < len; ++x) {
-          const double dq = f[q][x] - feq_of(q, x);
-          constexpr int cx = kC[q][0], cy = kC[q][1], cz = kC[q][2];
-          if constexpr (cx != 0) P[0][x] += dq;
-          if constexpr (cy != 0) P[1][x] += dq;
-          if constexpr (cz != 0) P[2][x] += dq;
-          if constexpr (cx * cy != 0) P[3][x] += cx * cy * dq;
-          if constexpr (cx * cz != 0) P[4][x] += cx * cz * dq;
-          if constexpr (cy * cz != 0) P[5][x] += cy * cz * dq;
-        }
-      }
-    });
+  for (int x = 0; x < len; ++x) {
+    usq[x] = 1.5 * (ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x]);
+    uf[x] = ux[x] * fx[x] + uy[x] * fy[x] + uz[x] * fz[x];
+  }
+  if constexpr (kRheo) {
     const Rheology& r = p.rheology;
     const double tau_cap = 0.5 + r.nu_max / kCs2, tau_pl = 0.5 + r.nu / kCs2;
     std::uint64_t lo = 0, hi = 0;
 #pragma omp simd reduction(+ : lo, hi)
     for (int x = 0; x < len; ++x) {
+      // Non-equilibrium flux accumulated in registers over all directions.
       const double d = rho[x], F0 = fx[x], F1 = fy[x], F2 = fz[x];
-      const double pxx = P[0][x] + ux[x] * F0, pyy = P[1][x] + uy[x] * F1,
-                   pzz = P[2][x] + uz[x] * F2;
-      const double pxy = P[3][x] + 0.5 * (ux[x] * F1 + uy[x] * F0);
-      const double pxz = P[4][x] + 0.5 * (ux[x] * F2 + uz[x] * F0);
-      const double pyz = P[5][x] + 0.5 * (uy[x] * F2 + uz[x] * F1);
+      const double u0 = ux[x], u1 = uy[x], u2 = uz[x], us = usq[x];
+      double P0 = 0, P1 = 0, P2 = 0, P3 = 0, P4 = 0, P5 = 0;
+      static_for<kQ>([&](auto q) DFB_LBM_INLINE {
+        constexpr int Q = decltype(q)::value;
+        if constexpr (Q != 0) {
+          constexpr int cx = kC[Q][0], cy = kC[Q][1], cz = kC[Q][2];
+          const double cu = cdot<Q>(u0, u1, u2);
+          const double dq = f[Q][x] - kW[Q] * d * (1.0 + 3.0 * cu + 4.5 * cu * cu - us);
+          if constexpr (cx != 0) P0 += dq;
+          if constexpr (cy != 0) P1 += dq;
+          if constexpr (cz != 0) P2 += dq;
+          if constexpr (cx * cy == 1) P3 += dq;
+          if constexpr (cx * cy == -1) P3 -= dq;
+          if constexpr (cx * cz == 1) P4 += dq;
+          if constexpr (cx * cz == -1) P4 -= dq;
+          if constexpr (cy * cz == 1) P5 += dq;
+          if constexpr (cy * cz == -1) P5 -= dq;
+        }
+      });
+      const double pxx = P0 + u0 * F0, pyy = P1 + u1 * F1, pzz = P2 + u2 * F2;
+      const double pxy = P3 + 0.5 * (u0 * F1 + u1 * F0);
+      const double pxz = P4 + 0.5 * (u0 * F2 + u2 * F0);
+      const double pyz = P5 + 0.5 * (u1 * F2 + u2 * F1);
       const double pp =
           pxx * pxx + pyy * pyy + pzz * pzz + 2.0 * (pxy * pxy + pxz * pxz + pyz * pyz);
       const double qm = std::sqrt(2.0 * pp) / (2.0 * d * kCs2);
@@ -166,36 +176,44 @@ inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const
     high += hi;
   }
   if constexpr (kTrt) {
+    // One x loop with all direction pairs inside: the cell's moments stay in registers.
 #pragma omp simd
     for (int x = 0; x < len; ++x) {
-      const double e = feq_of(std::integral_constant<int, 0>{}, x);
-      const double s = src_of(std::integral_constant<int, 0>{}, x);
-      dst[0][x0 + x] = f[0][x] - om[x] * (f[0][x] - e) + (1.0 - 0.5 * om[x]) * s;
+      const double u0 = ux[x], u1 = uy[x], u2 = uz[x], d = rho[x], wp = om[x], wm = omm[x];
+      const double F0 = fx[x], F1 = fy[x], F2 = fz[x], us = usq[x], ufx = uf[x];
+      const double ap = 1.0 - 0.5 * wp, am = 1.0 - 0.5 * wm;
+      {
+        const double e = kW[0] * d * (1.0 - us), s0 = kW[0] * (-3.0 * ufx);
+        dst[0][x0 + x] = f[0][x] - wp * (f[0][x] - e) + ap * s0;
+      }
+      static_for<kQ / 2>([&](auto h) DFB_LBM_INLINE {
+        constexpr int q = 2 * decltype(h)::value + 1, o = q + 1;
+        // c_o = -c_q: feq and S split into even (+) and odd (-) parts in cu and cf.
+        const double cu = cdot<q>(u0, u1, u2), cf = cdot<q>(F0, F1, F2);
+        const double ep = kW[q] * d * (1.0 + 4.5 * cu * cu - us), em = kW[q] * d * 3.0 * cu;
+        const double sp = kW[q] * (-3.0 * ufx + 9.0 * cu * cf), sm = kW[q] * 3.0 * cf;
+        const double fq = f[q][x], fo = f[o][x];
+        const double dp = -wp * (0.5 * (fq + fo) - ep) + ap * sp;
+        const double dm = -wm * (0.5 * (fq - fo) - em) + am * sm;
+        dst[q][x0 + x] = fq + dp + dm;
+        dst[o][x0 + x] = fo + dp - dm;
+      });
     }
-    static_for<kQ / 2>([&](auto h) DFB_LBM_INLINE {
-      constexpr int q = 2 * h + 1, o = q + 1;
-      const std::integral_constant<int, q> qc;
-      const std::integral_constant<int, o> oc;
-#pragma omp simd
-      for (int x = 0; x < len; ++x) {
-        const double eq = feq_of(qc, x), eo = feq_of(oc, x);
-        const double sq = src_of(qc, x), so = src_of(oc, x);
-        const double fp = 0.5 * (f[q][x] + f[o][x]), fm = 0.5 * (f[q][x] - f[o][x]);
-        const double dp = -om[x] * (fp - 0.5 * (eq + eo)) + (1.0 - 0.5 * om[x]) * 0.5 * (sq + so);
-        const double dm = -omm[x] * (fm - 0.5 * (eq - eo)) + (1.0 - 0.5 * omm[x]) * 0.5 * (sq - so);
-        dst[q][x0 + x] = f[q][x] + dp + dm;
-        dst[o][x0 + x] = f[o][x] + dp - dm;
-      }
-    });
   } else {
-    static_for<kQ>([&](auto q) DFB_LBM_INLINE {
-      double* out = dst[q] + x0;
+    // One x loop with all directions inside: the cell's moments stay in registers.
 #pragma omp simd
-      for (int x = 0; x < len; ++x) {
-        const double e = feq_of(q, x), s = src_of(q, x);
-        out[x] = f[q][x] - om[x] * (f[q][x] - e) + (1.0 - 0.5 * om[x]) * s;
-      }
-    });
+    for (int x = 0; x < len; ++x) {
+      const double u0 = ux[x], u1 = uy[x], u2 = uz[x], d = rho[x], w = om[x];
+      const double F0 = fx[x], F1 = fy[x], F2 = fz[x], us = usq[x], ufx = uf[x];
+      const double a = 1.0 - 0.5 * w;
+      static_for<kQ>([&](auto q) DFB_LBM_INLINE {
+        constexpr int Q = decltype(q)::value;
+        const double cu = cdot<Q>(u0, u1, u2), cf = cdot<Q>(F0, F1, F2);
+        const double e = kW[Q] * d * (1.0 + 3.0 * cu + 4.5 * cu * cu - us);
+        const double s = kW[Q] * (3.0 * (cf - ufx) + 9.0 * cu * cf);
+        dst[Q][x0 + x] = f[Q][x] - w * (f[Q][x] - e) + a * s;
+      });
+    }
   }
   if (rho_out) {
 #pragma omp simd
