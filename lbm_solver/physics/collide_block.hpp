@@ -70,12 +70,15 @@ struct BlockGrains {
   Vec3* force = nullptr;
 };
 
-// f[q][x] (x < len) is the pulled distribution q of cell x0 + x; results go to dst[q][x0 + x].
 template <bool kTrt, bool kRheo, bool kGrains = false>
-inline DFB_LBM_INLINE void collide_run(const double* const* f, double* const* dst, int x0, int len,
-                                       const BlockParams& p, double* rho_out, double* mass_out,
-                                       std::uint64_t& low, std::uint64_t& high,
-                                       const BlockGrains& gr = {}) {
+inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const* dst, int x0,
+                                         int len, const BlockParams& p, double* rho_out,
+                                         double* mass_out, std::uint64_t& low, std::uint64_t& high,
+                                         const BlockGrains& gr = {}) {
+  // f[q][x]: the pulled distribution q of cell x0 + x, read in place (no copy: the rows are in
+  // L1 after the first phase touches them).
+  const double* f[kQ];
+  for (int q = 0; q < kQ; ++q) f[q] = src[q] + x0 - kC[q][0];
   alignas(64) double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock];
   alignas(64) double om[kBlock], omm[kBlock];
   alignas(64) double fx[kBlock], fy[kBlock], fz[kBlock];  // force density F
@@ -216,18 +219,6 @@ inline DFB_LBM_INLINE void collide_run(const double* const* f, double* const* ds
 #pragma omp simd
     for (int x = 0; x < len; ++x) rho_out[x] = mass_out[x] = rho[x];
   }
-}
-
-// Pull from the neighbour rows in place: src[q] + x - c_qx is the source of cell x (no copy; the
-// rows stay in L1 between the phases).
-template <bool kTrt, bool kRheo, bool kGrains = false>
-inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const* dst, int x0,
-                                         int len, const BlockParams& p, double* rho_out,
-                                         double* mass_out, std::uint64_t& low, std::uint64_t& high,
-                                         const BlockGrains& gr = {}) {
-  const double* f[kQ];
-  for (int q = 0; q < kQ; ++q) f[q] = src[q] + x0 - kC[q][0];
-  collide_run<kTrt, kRheo, kGrains>(f, dst, x0, len, p, rho_out, mass_out, low, high, gr);
 }
 
 }  // namespace dfb::lbm

@@ -186,40 +186,6 @@ void sweep_impl(SweepInput& in) {
         for (int q = 1; q < kQ; ++q) ok = ok && is_fluid(frow[q][x - kC[q][0]]);
         return ok;
       };
-      // A gatherable cell is liquid and all its neighbours are liquid, interface or wall (or a
-      // closed face): no gas, no outflow.
-      auto gatherable = [&](int x) {
-        if (!bulk_allowed) return false;
-        const std::size_t idx = g.index(x, y, z);
-        if (in.flag[idx] != Cell::kLiquid) return false;
-        for (int q = 1; q < kQ; ++q) {
-          const int sx = tx[std::size_t(1 - kC[q][0]) * nx + x];
-          if (sx < 0 || rowbase[q] == kNoRow) continue;
-          const Cell c = in.flag[rowbase[q] + std::size_t(sx)];
-          if (c == Cell::kGas || c == Cell::kOutflow) return false;
-        }
-        return true;
-      };
-      alignas(64) double gbuf[kQ][kBlock];
-      auto gather = [&](int x, const std::size_t* rb, int k) {
-        const std::size_t idx = g.index(x, y, z);
-        for (int q = 0; q < kQ; ++q) {
-          const int sx = tx[std::size_t(1 - kC[q][0]) * nx + x];
-          const double out_q = fin[opposite(q) * n + idx];
-          if (sx < 0 || rb[q] == kNoRow) {
-            gbuf[q][k] = out_q;
-            continue;
-          }
-          const std::size_t nb = rb[q] + std::size_t(sx);
-          if (in.flag[nb] == Cell::kWall) {
-            const Vec3 uw = in.wall_velocity[in.wall_tag[nb]];
-            gbuf[q][k] =
-                out_q + 6.0 * kW[q] * (kC[q][0] * uw.x + kC[q][1] * uw.y + kC[q][2] * uw.z);
-          } else {
-            gbuf[q][k] = fin[q * n + nb];
-          }
-        }
-      };
       for (int x = 0; x < nx;) {
         if (bulk(x)) {
           int e = x + 1;
@@ -230,24 +196,6 @@ void sweep_impl(SweepInput& in) {
           collide_block<kTrt, kRheo, kGrains>(src, dst, x, e - x, bp,
                                               kFs ? in.rho_out + idx : nullptr,
                                               kFs ? in.mass + idx : nullptr, low, high, bg);
-          x = e;
-          continue;
-        }
-        if (gatherable(x)) {
-          // Liquid next to walls: gather the streamed populations (bounce-back included) into
-          // a block buffer, then the same vectorized collision.
-          int e = x;
-          while (e < nx && e - x < kBlock && gatherable(e)) {
-            gather(e, rowbase, e - x);
-            ++e;
-          }
-          const double* fp[kQ];
-          for (int q = 0; q < kQ; ++q) fp[q] = gbuf[q];
-          const std::size_t idx = g.index(x, y, z);
-          BlockGrains bg;
-          if constexpr (kGrains) bg = {in.grain_slot + idx, in.slot_velocity, in.slot_force};
-          collide_run<kTrt, kRheo, kGrains>(fp, dst, x, e - x, bp, kFs ? in.rho_out + idx : nullptr,
-                                            kFs ? in.mass + idx : nullptr, low, high, bg);
           x = e;
           continue;
         }
