@@ -200,18 +200,27 @@ inline DFB_LBM_INLINE void collide_block(const double* const* src, double* const
       });
     }
   } else {
-    // One x loop with all directions inside: the cell's moments stay in registers.
+    // One x loop with all directions inside: the cell's moments stay in registers. Opposite
+    // directions share their even and odd parts (c_o = -c_q), which halves the work.
 #pragma omp simd
     for (int x = 0; x < len; ++x) {
       const double u0 = ux[x], u1 = uy[x], u2 = uz[x], d = rho[x], w = om[x];
       const double F0 = fx[x], F1 = fy[x], F2 = fz[x], us = usq[x], ufx = uf[x];
-      const double a = 1.0 - 0.5 * w;
-      static_for<kQ>([&](auto q) DFB_LBM_INLINE {
-        constexpr int Q = decltype(q)::value;
-        const double cu = cdot<Q>(u0, u1, u2), cf = cdot<Q>(F0, F1, F2);
-        const double e = kW[Q] * d * (1.0 + 3.0 * cu + 4.5 * cu * cu - us);
-        const double s = kW[Q] * (3.0 * (cf - ufx) + 9.0 * cu * cf);
-        dst[Q][x0 + x] = f[Q][x] - w * (f[Q][x] - e) + a * s;
+      const double a = 1.0 - 0.5 * w, keep = 1.0 - w;
+      {
+        const double e = kW[0] * d * (1.0 - us), s0 = kW[0] * (-3.0 * ufx);
+        dst[0][x0 + x] = keep * f[0][x] + w * e + a * s0;
+      }
+      const double wd1 = kW[1] * d, wd7 = kW[7] * d;
+      static_for<kQ / 2>([&](auto h) DFB_LBM_INLINE {
+        constexpr int q = 2 * decltype(h)::value + 1, o = q + 1;
+        const double wd = q < 7 ? wd1 : wd7;
+        const double cu = cdot<q>(u0, u1, u2), cf = cdot<q>(F0, F1, F2);
+        const double ep = wd * (1.0 + 4.5 * cu * cu - us), em = 3.0 * wd * cu;
+        const double sp = kW[q] * (9.0 * cu * cf - 3.0 * ufx), sm = 3.0 * kW[q] * cf;
+        const double cp = w * ep + a * sp, cm = w * em + a * sm;
+        dst[q][x0 + x] = keep * f[q][x] + (cp + cm);
+        dst[o][x0 + x] = keep * f[o][x] + (cp - cm);
       });
     }
   }
