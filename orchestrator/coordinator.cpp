@@ -7,9 +7,9 @@
 #include <csignal>
 #include <ctime>
 #include <filesystem>
-#include <random>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
 #include "common/coupling/plan.hpp"
@@ -34,7 +34,9 @@ namespace v1 = protocol::v1;
 namespace {
 
 volatile int g_stop_signal = 0;
-extern "C" void on_signal(int sig) { g_stop_signal = sig; }
+extern "C" void on_signal(int sig) {
+  g_stop_signal = sig;
+}
 
 void install_signal_handlers() {
   struct sigaction sa {};
@@ -96,9 +98,10 @@ class Run {
     report_.run_name = root.section("run").string("name");
     report_.scene_file = scene_.file();
     scene_sha_ = io::sha256_text(scene_.text());
-    checkpoint_every_ = options_.checkpoint_every >= 0
-                            ? static_cast<std::uint64_t>(options_.checkpoint_every)
-                            : static_cast<std::uint64_t>(root.section("run").integer("checkpoint_every"));
+    checkpoint_every_ =
+        options_.checkpoint_every >= 0
+            ? static_cast<std::uint64_t>(options_.checkpoint_every)
+            : static_cast<std::uint64_t>(root.section("run").integer("checkpoint_every"));
     checkpoint_keep_ = static_cast<std::size_t>(root.section("run").integer("checkpoint_keep"));
     int code = 0;
     try {
@@ -135,9 +138,10 @@ class Run {
   void start() {
     roles_ = roles_of(scene_);
     if (roles_.list().empty())
-      throw RunFailure(fmt::format("{}: the scene has none of the sections fluid, grains, "
-                                   "barrier: nothing to simulate",
-                                   scene_.file()));
+      throw RunFailure(
+          fmt::format("{}: the scene has none of the sections fluid, grains, "
+                      "barrier: nothing to simulate",
+                      scene_.file()));
     auto solvers = scene_.root().section("solvers");
     const std::string where = solvers.where("endpoint");
     const std::string endpoint = solvers.string("endpoint");
@@ -159,12 +163,13 @@ class Run {
       } catch (const ProtocolError& e) {
         throw RunFailure(fmt::format("{}: {}", where, e.what()));
       }
-      log::info(fmt::format("listening on {} (CurveZMQ; client keys in {})", hub_->endpoint(),
-                            key_file));
+      log::info(
+          fmt::format("listening on {} (CurveZMQ; client keys in {})", hub_->endpoint(), key_file));
     } else {
-      throw RunFailure(fmt::format("{}: '{}' is not an endpoint; allowed: ipc, or "
-                                   "tcp://ADDRESS:PORT",
-                                   where, endpoint));
+      throw RunFailure(
+          fmt::format("{}: '{}' is not an endpoint; allowed: ipc, or "
+                      "tcp://ADDRESS:PORT",
+                      where, endpoint));
     }
     peers_ = std::make_unique<Peers>(*hub_, report_.run_id);
     for (const auto& role : roles_.list()) peers_->add(role);
@@ -182,9 +187,9 @@ class Run {
       if (words.empty()) throw RunFailure(solvers.where(role) + ".command is empty");
       words[0] = resolve_program(words[0], base);
       const std::string bound = hub_->endpoint();
-      for (const std::string& a : {std::string("connect"), std::string("--endpoint"), bound,
-                                   std::string("--role"), role, std::string("--run-id"),
-                                   report_.run_id})
+      for (const std::string& a :
+           {std::string("connect"), std::string("--endpoint"), bound, std::string("--role"), role,
+            std::string("--run-id"), report_.run_id})
         words.push_back(a);
       if (!key_file.empty()) {
         words.push_back("--keys");
@@ -195,8 +200,8 @@ class Run {
       try {
         p.child = std::make_unique<Child>(role, words, report_.out_dir + "/" + role + ".log");
       } catch (const std::runtime_error& e) {
-        throw RunFailure(fmt::format("{}: {} (solvers.{}.command)", solvers.where(role),
-                                     e.what(), role));
+        throw RunFailure(
+            fmt::format("{}: {} (solvers.{}.command)", solvers.where(role), e.what(), role));
       }
     }
     timeout_ = solvers.number("timeout");
@@ -233,8 +238,8 @@ class Run {
     try {
       plan_ = coupling::make_plan(in);
     } catch (const std::invalid_argument& e) {
-      throw RunFailure(fmt::format("{}: cannot plan the coupling windows: {}", scene_.file(),
-                                   e.what()));
+      throw RunFailure(
+          fmt::format("{}: cannot plan the coupling windows: {}", scene_.file(), e.what()));
     }
     report_.plan = &plan_;
     log::info(fmt::format("{} windows of {:.6g} s ({}), schedule {}, {} exchange(s) per window",
@@ -327,9 +332,10 @@ class Run {
       fs::rename(dir, final_dir);
       prune_checkpoints(report_.out_dir, checkpoint_keep_);
     } catch (const std::exception& e) {
-      throw RunFailure(fmt::format("checkpoint of window {} failed: {}; the previous checkpoints "
-                                   "are intact",
-                                   window, e.what()));
+      throw RunFailure(
+          fmt::format("checkpoint of window {} failed: {}; the previous checkpoints "
+                      "are intact",
+                      window, e.what()));
     }
     log::info(fmt::format("checkpoint of window {} in {}", window, final_dir));
   }
@@ -361,10 +367,9 @@ class Run {
       log::info(fmt::format("resuming from {} (window {})", folder, m.window));
       return;
     }
-    throw RunFailure(fmt::format("{}: no complete, valid checkpoint to resume from{}",
-                                 report_.out_dir,
-                                 folders.empty() ? " (none was written: see run.checkpoint_every)"
-                                                 : ""));
+    throw RunFailure(
+        fmt::format("{}: no complete, valid checkpoint to resume from{}", report_.out_dir,
+                    folders.empty() ? " (none was written: see run.checkpoint_every)" : ""));
   }
 
   void restore() {
@@ -373,11 +378,11 @@ class Run {
       auto it = resume_manifest_.programs.find(role);
       const std::string now = p.program + " " + p.program_version;
       if (it == resume_manifest_.programs.end() || it->second != now)
-        throw RunFailure(fmt::format("checkpoint {} was written by {} for role {}, now {} plays "
-                                     "it; resume with the same programs",
-                                     resume_folder_,
-                                     it == resume_manifest_.programs.end() ? "nothing" : it->second,
-                                     role, now));
+        throw RunFailure(
+            fmt::format("checkpoint {} was written by {} for role {}, now {} plays "
+                        "it; resume with the same programs",
+                        resume_folder_,
+                        it == resume_manifest_.programs.end() ? "nothing" : it->second, role, now));
       v1::Envelope env;
       auto* r = env.mutable_restore();
       r->set_directory(fs::absolute(resume_folder_ + "/" + role).string());
@@ -407,8 +412,10 @@ class Run {
         s.pid = p.child ? p.child->pid() : 0;
         s.timing = p.timing;
         s.waiting = std::max(0.0, report_.loop_seconds - p.timing.busy);
-        s.plan = !report_.plan ? nullptr : role == "lbm" ? &plan_.lbm
-                                       : role == "dem" ? &plan_.dem : &plan_.shell;
+        s.plan = !report_.plan   ? nullptr
+                 : role == "lbm" ? &plan_.lbm
+                 : role == "dem" ? &plan_.dem
+                                 : &plan_.shell;
         report_.solvers.push_back(s);
       }
     }

@@ -1,12 +1,12 @@
 // orchestrator: runs a scene as a co-simulation of separate solver processes.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "common/run/memory.hpp"
 #include "common/error/error.hpp"
 #include "common/log/log.hpp"
+#include "common/run/memory.hpp"
 #include "common/scene/reference.hpp"
 #include "common/scene/scene.hpp"
 #include "common/scene/schema.hpp"
@@ -21,16 +21,19 @@ int main(int argc, char** argv) {
   using namespace dfb;
   dfb::run::keep_large_allocations_mapped();
   log::set_program("orchestrator");
-  CLI::App app{"orchestrator: runs a debris-flow / flexible-barrier scene as a co-simulation of "
-               "separate solver processes (lbm_solver, dem_solver, shell_solver or substitutes) "
-               "kept in lockstep",
-               "orchestrator"};
+  CLI::App app{
+      "orchestrator: runs a debris-flow / flexible-barrier scene as a co-simulation of "
+      "separate solver processes (lbm_solver, dem_solver, shell_solver or substitutes) "
+      "kept in lockstep",
+      "orchestrator"};
   app.set_version_flag("--version", std::string(kVersion));
   app.require_subcommand(1);
 
   orchestrator::RunOptions opts;
   auto* run = app.add_subcommand("run", "Run a scene");
-  run->add_option("SCENE", opts.scene_file, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("SCENE", opts.scene_file, "Scene file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   run->add_option("--out", opts.out_dir, "Run directory (default runs/<run.name>-<date-time>)");
   bool quiet = false;
   run->add_flag("--quiet", quiet, "No progress line and no report on stderr");
@@ -41,7 +44,9 @@ int main(int argc, char** argv) {
 
   orchestrator::RunOptions resume_opts;
   auto* resume = app.add_subcommand("resume", "Continue a run from its newest complete checkpoint");
-  resume->add_option("RUN_DIR", resume_opts.resume_dir, "The run's directory")->required()->check(CLI::ExistingDirectory);
+  resume->add_option("RUN_DIR", resume_opts.resume_dir, "The run's directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   resume->add_flag("--quiet", quiet, "No progress line and no report on stderr");
 
   std::string check_file;

@@ -97,20 +97,21 @@ void Peers::pump(std::chrono::milliseconds slice) {
   inbox_[p.role].push_back({std::move(env), Clock::now()});
 }
 
-std::unique_ptr<v1::Envelope> Peers::await(const std::string& role, int expected,
-                                           double timeout_s, const volatile int& stop) {
+std::unique_ptr<v1::Envelope> Peers::await(const std::string& role, int expected, double timeout_s,
+                                           const volatile int& stop) {
   Peer& p = at(role);
   const auto deadline = p.sent_at + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(timeout_s));
   auto& queue = inbox_[role];
   while (queue.empty()) {
-    if (stop) throw RunFailure(fmt::format("interrupted by signal {} at window {}", stop,
-                                           current_window));
+    if (stop)
+      throw RunFailure(fmt::format("interrupted by signal {} at window {}", stop, current_window));
     check_children(fmt::format("while the orchestrator waited for its {}", p.awaiting));
     if (Clock::now() > deadline)
-      throw RunFailure(fmt::format("solver {} (pid {}) did not send its {} within {} s "
-                                   "(solvers.timeout): it hangs or is too slow",
-                                   role, p.child ? p.child->pid() : 0, p.awaiting, timeout_s));
+      throw RunFailure(
+          fmt::format("solver {} (pid {}) did not send its {} within {} s "
+                      "(solvers.timeout): it hangs or is too slow",
+                      role, p.child ? p.child->pid() : 0, p.awaiting, timeout_s));
     pump(std::chrono::milliseconds(50));
   }
   Arrival a = std::move(queue.front());
@@ -138,8 +139,8 @@ void Peers::await_hellos(double timeout_s, const volatile int& stop) {
     auto env = await(role, v1::Envelope::kHello, timeout_s, stop);
     const auto& h = env->hello();
     if (h.role() != role)
-      throw RunFailure(fmt::format("the program started for role {} says it plays '{}'", role,
-                                   h.role()));
+      throw RunFailure(
+          fmt::format("the program started for role {} says it plays '{}'", role, h.role()));
     p->program = h.program();
     p->program_version = h.program_version();
     p->capabilities.assign(h.capabilities().begin(), h.capabilities().end());

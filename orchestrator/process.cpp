@@ -54,8 +54,8 @@ Child::Child(std::string role, std::vector<std::string> argv, std::string log_pa
     int st = 0;
     ::waitpid(pid_, &st, 0);
     pid_ = -1;
-    throw std::runtime_error(fmt::format("cannot start '{}' for role {}: {}", argv_[0], role_,
-                                         std::strerror(err)));
+    throw std::runtime_error(
+        fmt::format("cannot start '{}' for role {}: {}", argv_[0], role_, std::strerror(err)));
   }
 }
 
@@ -71,7 +71,9 @@ bool Child::exited() {
   return status_.has_value();
 }
 
-bool Child::clean_exit() const { return status_ && WIFEXITED(*status_) && WEXITSTATUS(*status_) == 0; }
+bool Child::clean_exit() const {
+  return status_ && WIFEXITED(*status_) && WEXITSTATUS(*status_) == 0;
+}
 
 std::string Child::status_text() const {
   if (!status_) return "still running";

@@ -15,11 +15,12 @@ std::string report_text(const ReportData& d) {
   if (d.trace_bytes_per_window > 0)
     out += fmt::format("trace:   {}/trace, {:.0f} bytes per window\n", d.out_dir,
                        d.trace_bytes_per_window);
-  if (d.resumed_from >= 0) out += fmt::format("resumed: from the checkpoint of window {}\n", d.resumed_from);
+  if (d.resumed_from >= 0)
+    out += fmt::format("resumed: from the checkpoint of window {}\n", d.resumed_from);
   out += "\nSolvers\n";
   for (const auto& s : d.solvers)
-    out += fmt::format("  {:<6} {} {}  ({})\n         command: {}\n", s.role, s.program,
-                       s.version, s.exit, s.command);
+    out += fmt::format("  {:<6} {} {}  ({})\n         command: {}\n", s.role, s.program, s.version,
+                       s.exit, s.command);
   if (d.plan) {
     const auto& p = *d.plan;
     out += "\nTime steps\n";
@@ -29,20 +30,22 @@ std::string report_text(const ReportData& d) {
                        coupling::schedule_name(p.schedule), p.exchanges);
     for (const auto& s : d.solvers) {
       if (!s.plan || !s.plan->present) continue;
-      out += fmt::format("  {:<6}   dt {:.6g} s, {} step(s) per interval; stable step {:.6g} s "
-                         "set by {}; margin dt/stable = {:.3f}\n",
-                         s.role, s.plan->dt, s.plan->steps_per_interval, s.plan->stable.dt,
-                         s.plan->stable.criterion, s.plan->margin());
+      out += fmt::format(
+          "  {:<6}   dt {:.6g} s, {} step(s) per interval; stable step {:.6g} s "
+          "set by {}; margin dt/stable = {:.3f}\n",
+          s.role, s.plan->dt, s.plan->steps_per_interval, s.plan->stable.dt,
+          s.plan->stable.criterion, s.plan->margin());
     }
   }
-  out += fmt::format("\nWall time ({:.3f} s in all, {:.3f} s in the window loop)\n",
-                     d.wall_seconds, d.loop_seconds);
+  out += fmt::format("\nWall time ({:.3f} s in all, {:.3f} s in the window loop)\n", d.wall_seconds,
+                     d.loop_seconds);
   out += "  solver   compute s  exchange s   waiting s  requests\n";
   for (const auto& s : d.solvers)
     out += fmt::format("  {:<6} {:>11.4f} {:>11.4f} {:>11.4f} {:>9}\n", s.role, s.timing.compute,
                        s.timing.exchange, s.waiting, s.timing.requests);
-  out += "  (compute: inside the solver; exchange: round trips minus compute, i.e. messages and\n"
-         "   transport; waiting: window-loop time the solver sat idle while others computed)\n";
+  out +=
+      "  (compute: inside the solver; exchange: round trips minus compute, i.e. messages and\n"
+      "   transport; waiting: window-loop time the solver sat idle while others computed)\n";
   if (!d.final_figures.empty()) {
     out += "\nFinal figures\n";
     for (const auto& [k, v] : d.final_figures) out += fmt::format("  {:<40} {:.6g}\n", k, v);
@@ -52,11 +55,16 @@ std::string report_text(const ReportData& d) {
 
 std::string report_json(const ReportData& d) {
   using nlohmann::json;
-  json j = {{"run_id", d.run_id},        {"run_name", d.run_name},
-            {"scene", d.scene_file},      {"out_dir", d.out_dir},
-            {"completed", d.completed},   {"status", d.completed ? "completed" : d.status},
-            {"windows_done", d.windows_done}, {"wall_seconds", d.wall_seconds},
-            {"loop_seconds", d.loop_seconds}, {"final_figures", d.final_figures},
+  json j = {{"run_id", d.run_id},
+            {"run_name", d.run_name},
+            {"scene", d.scene_file},
+            {"out_dir", d.out_dir},
+            {"completed", d.completed},
+            {"status", d.completed ? "completed" : d.status},
+            {"windows_done", d.windows_done},
+            {"wall_seconds", d.wall_seconds},
+            {"loop_seconds", d.loop_seconds},
+            {"final_figures", d.final_figures},
             {"resumed_from_window", d.resumed_from},
             {"trace_bytes_per_window", d.trace_bytes_per_window}};
   if (d.plan)
@@ -73,10 +81,11 @@ std::string report_json(const ReportData& d) {
               {"command", s.command},
               {"exit", s.exit},
               {"pid", s.pid},
-              {"wall", {{"compute", s.timing.compute},
-                        {"exchange", s.timing.exchange},
-                        {"waiting", s.waiting},
-                        {"requests", s.timing.requests}}}};
+              {"wall",
+               {{"compute", s.timing.compute},
+                {"exchange", s.timing.exchange},
+                {"waiting", s.waiting},
+                {"requests", s.timing.requests}}}};
     if (s.plan && s.plan->present)
       e["time_step"] = {{"dt", s.plan->dt},
                         {"steps_per_interval", s.plan->steps_per_interval},

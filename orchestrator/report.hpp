@@ -25,7 +25,8 @@ struct ReportData {
   const coupling::Plan* plan = nullptr;  // null if the run failed before planning
   std::uint64_t windows_done = 0;
   long resumed_from = -1;
-  double trace_bytes_per_window = 0;  // with --record  // window of the checkpoint resumed from; -1: a fresh run
+  double trace_bytes_per_window =
+      0;  // with --record  // window of the checkpoint resumed from; -1: a fresh run
   double wall_seconds = 0, loop_seconds = 0;
   std::vector<SolverSummary> solvers;
   std::map<std::string, double> final_figures;

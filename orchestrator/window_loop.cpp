@@ -19,11 +19,11 @@ struct WindowLoop::State {
   bool lbm, dem, shell;
   double timeout;
   const volatile int& stop;
-  v1::GrainStates grains;       // DEM -> LBM, at window starts
-  v1::GrainLoads grain_loads;   // LBM -> DEM, held for a window
+  v1::GrainStates grains;      // DEM -> LBM, at window starts
+  v1::GrainLoads grain_loads;  // LBM -> DEM, held for a window
   bool have_grain_loads = false;
-  v1::ContactNodes nodes;       // shell -> DEM, at each exchange
-  v1::NodeLoads node_loads;     // DEM -> shell, after each exchange
+  v1::ContactNodes nodes;    // shell -> DEM, at each exchange
+  v1::NodeLoads node_loads;  // DEM -> shell, after each exchange
   bool have_node_loads = false;
   std::map<std::string, std::map<std::string, double>> figures;  // last row per source
 
@@ -46,14 +46,14 @@ struct WindowLoop::State {
   }
 
   // Receives the Report and checks that it answers the Advance sent.
-  std::unique_ptr<v1::Envelope> receive(const std::string& role, std::uint64_t w,
-                                        std::uint32_t e) {
+  std::unique_ptr<v1::Envelope> receive(const std::string& role, std::uint64_t w, std::uint32_t e) {
     auto env = peers.await(role, v1::Envelope::kReport, timeout, stop);
     const auto& r = env->report();
     if (r.window() != w || r.exchange() != e)
-      throw RunFailure(fmt::format("solver {} answered for window {} interval {}, expected "
-                                   "window {} interval {}",
-                                   role, r.window(), r.exchange(), w, e));
+      throw RunFailure(
+          fmt::format("solver {} answered for window {} interval {}, expected "
+                      "window {} interval {}",
+                      role, r.window(), r.exchange(), w, e));
     Peer& p = peers.at(role);
     p.timing.compute += r.diagnostics().compute_seconds();
     p.timing.exchange = p.timing.busy - p.timing.compute;
@@ -134,7 +134,7 @@ void WindowLoop::advance_window(std::uint64_t w, bool fields, io::Series& series
     s_->lbm_send(w, fields);
     if (!concurrent) s_->lbm_receive(w);  // the DEM waits for this window's loads
   }
-  s_->dem_shell_window(w, fields);  // concurrent: runs while the LBM computes
+  s_->dem_shell_window(w, fields);                // concurrent: runs while the LBM computes
   if (s_->lbm && concurrent) s_->lbm_receive(w);  // these loads act in window w + 1
   const double t = s_->plan.time(w + 1);
   for (const auto& [source, row] : s_->figures) series.append(source, t, row);

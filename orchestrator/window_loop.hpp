@@ -18,7 +18,7 @@ struct Plan;
 namespace dfb::io {
 class Series;
 struct State;
-}
+}  // namespace dfb::io
 namespace dfb::protocol::v1 {
 class Payload;
 }

@@ -45,8 +45,8 @@ data::ContactNodes obj_nodes(const std::string& path) {
     if (tag == "v") {
       double x, y, z;
       if (!(words >> x >> y >> z))
-        throw SceneError(fmt::format("{}:{}: a vertex needs three numbers: '{}'", path, line_no,
-                                     line));
+        throw SceneError(
+            fmt::format("{}:{}: a vertex needs three numbers: '{}'", path, line_no, line));
       n.id.push_back(n.id.size() + 1);
       n.position.insert(n.position.end(), {x, y, z});
     } else if (tag == "f") {
@@ -54,8 +54,8 @@ data::ContactNodes obj_nodes(const std::string& path) {
       for (std::string w; words >> w;) {
         long idx = std::stol(w.substr(0, w.find('/')));
         if (idx < 1 || static_cast<std::size_t>(idx) > n.id.size())
-          throw SceneError(fmt::format("{}:{}: face refers to vertex {} of {}", path, line_no,
-                                       idx, n.id.size()));
+          throw SceneError(fmt::format("{}:{}: face refers to vertex {} of {}", path, line_no, idx,
+                                       n.id.size()));
         v.push_back(static_cast<std::size_t>(idx - 1));
       }
       normal_sum.resize(n.position.size(), 0.0);

@@ -31,9 +31,10 @@ class PrescribedGrains : public participant::Solver {
                            {{"trajectory", "linear (default) or ballistic"}});
     const std::string traj = o.string("trajectory", "linear");
     if (traj != "linear" && traj != "ballistic")
-      throw SceneError(fmt::format("{}.trajectory: '{}' is not allowed; allowed: linear, "
-                                   "ballistic",
-                                   opts.where("options"), traj));
+      throw SceneError(
+          fmt::format("{}.trajectory: '{}' is not allowed; allowed: linear, "
+                      "ballistic",
+                      opts.where("options"), traj));
     auto grains = root.section("grains");
     auto gravity = root.section("gravity");
     if (traj == "ballistic") {

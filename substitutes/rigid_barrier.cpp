@@ -31,7 +31,8 @@ class RigidBarrier : public participant::Solver {
                                       mesh.number("spacing"));
     } else {
       std::filesystem::path file = mesh.string("file");
-      if (file.empty()) throw SceneError(mesh.where("file") + ": an OBJ file is needed for type obj");
+      if (file.empty())
+        throw SceneError(mesh.where("file") + ": an OBJ file is needed for type obj");
       if (file.is_relative()) file = std::filesystem::path(ctx.scene.file()).parent_path() / file;
       nodes_ = substitutes::obj_nodes(file.string());
     }

@@ -15,10 +15,10 @@
 #include <vector>
 #include <zmq.hpp>
 
-#include "common/run/memory.hpp"
 #include "common/participant/main.hpp"
 #include "common/participant/solver.hpp"
 #include "common/protocol/envelope.hpp"
+#include "common/run/memory.hpp"
 #include "common/transport/socket.hpp"
 #include "messages.pb.h"
 
@@ -165,8 +165,8 @@ int main(int argc, char** argv) {
       auto [proto_us, bytes] = protocol_exchange(endpoint, n, reps);
       const double bare_us = bare_exchange(endpoint, bytes, reps);
       std::printf("%-24s %10zu %12.1f %12.1f %12.1f %10.2f\n",
-                  fmt::format("{} {}", endpoint.substr(0, 3), n).c_str(), bytes, bare_us,
-                  proto_us, proto_us - bare_us, proto_us / bare_us);
+                  fmt::format("{} {}", endpoint.substr(0, 3), n).c_str(), bytes, bare_us, proto_us,
+                  proto_us - bare_us, proto_us / bare_us);
     }
   }
   ::unlink(ipc.substr(6).c_str());

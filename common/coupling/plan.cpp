@@ -14,9 +14,10 @@ std::uint32_t steps_for(double span, double dt, const char* what) {
     throw std::invalid_argument(fmt::format("{}: stable time step {} s is not positive", what, dt));
   double n = std::ceil(span / dt * (1 - 1e-12));
   if (n > 2147483647.0)
-    throw std::invalid_argument(fmt::format("{}: {:.3g} steps per interval of {} s at a stable "
-                                            "step of {} s; shorten the coupling window",
-                                            what, n, span, dt));
+    throw std::invalid_argument(
+        fmt::format("{}: {:.3g} steps per interval of {} s at a stable "
+                    "step of {} s; shorten the coupling window",
+                    what, n, span, dt));
   return static_cast<std::uint32_t>(std::max(1.0, n));
 }
 
@@ -63,8 +64,8 @@ Plan make_plan(const PlanInput& in) {
                                   in.dem->dt, in.dem->criterion);
   } else {
     p.window_dt = in.shell->dt;
-    p.window_reason = fmt::format("one shell step of {:.6g} s ({})", in.shell->dt,
-                                  in.shell->criterion);
+    p.window_reason =
+        fmt::format("one shell step of {:.6g} s ({})", in.shell->dt, in.shell->criterion);
   }
   if (!(p.window_dt > 0) || !std::isfinite(p.window_dt))
     throw std::invalid_argument(fmt::format("coupling window {} s is not positive", p.window_dt));

@@ -17,9 +17,9 @@ struct StableStep {
 };
 
 struct PlanInput {
-  double duration = 0;                       // s, run.duration
+  double duration = 0;                        // s, run.duration
   std::optional<StableStep> lbm, dem, shell;  // present roles only
-  std::uint32_t window_lbm_steps = 1;        // coupling.window_lbm_steps
+  std::uint32_t window_lbm_steps = 1;         // coupling.window_lbm_steps
   std::uint32_t dem_steps_per_exchange = 10;  // coupling.dem_steps_per_exchange
   double window = 0;                          // coupling.window (s), 0 = derived
   Schedule schedule = Schedule::sequential;
@@ -34,10 +34,10 @@ struct RolePlan {
 };
 
 struct Plan {
-  double window_dt = 0;          // s
-  std::uint64_t windows = 0;     // windows to run: ceil(duration / window_dt)
-  std::uint32_t exchanges = 1;   // DEM/shell exchanges per window
-  std::string window_reason;     // why the window has the length it has
+  double window_dt = 0;         // s
+  std::uint64_t windows = 0;    // windows to run: ceil(duration / window_dt)
+  std::uint32_t exchanges = 1;  // DEM/shell exchanges per window
+  std::string window_reason;    // why the window has the length it has
   Schedule schedule = Schedule::sequential;
   RolePlan lbm, dem, shell;
   // Start time of exchange interval e of window w: (w + e / exchanges) * window_dt.

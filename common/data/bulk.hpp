@@ -11,7 +11,7 @@ namespace dfb::data {
 
 struct GrainStates {
   std::vector<std::uint64_t> id;
-  std::vector<double> radius, mass;                      // m, kg
+  std::vector<double> radius, mass;                          // m, kg
   std::vector<double> position, velocity, angular_velocity;  // 3 per grain
   std::size_t size() const { return id.size(); }
   void resize(std::size_t n);

@@ -1,7 +1,5 @@
 #include "common/io/series.hpp"
 
-#include "common/io/state_file.hpp"
-
 #include <fmt/format.h>
 #include <hdf5.h>
 
@@ -9,6 +7,8 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+
+#include "common/io/state_file.hpp"
 
 namespace dfb::io {
 
@@ -56,8 +56,8 @@ void write_column(hid_t group, const std::string& name, const std::vector<double
   hid_t space = H5Screate_simple(1, dims, nullptr);
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_obj_track_times(dcpl, false);
-  hid_t set = H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl,
-                         H5P_DEFAULT);
+  hid_t set =
+      H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
   H5Pclose(dcpl);
   if (set < 0) throw std::runtime_error(fmt::format("{}: cannot create dataset {}", path, name));
   if (!data.empty())
@@ -90,7 +90,8 @@ void Series::write_hdf5(const std::string& path) const {
       H5Pset_obj_track_times(gcpl, false);
       hid_t group = H5Gcreate2(file, source.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
       H5Pclose(gcpl);
-      if (group < 0) throw std::runtime_error(fmt::format("{}: cannot create group {}", tmp, source));
+      if (group < 0)
+        throw std::runtime_error(fmt::format("{}: cannot create group {}", tmp, source));
       write_column(group, "time", table.time, "s", tmp);
       for (const auto& [name, col] : table.columns) {
         auto u = units_.find(name);
@@ -111,7 +112,8 @@ void Series::write_hdf5(const std::string& path) const {
 void Series::save(State& state) const {
   for (const auto& [source, table] : tables_) {
     state.reals["series/" + source + "/time"] = table.time;
-    for (const auto& [name, col] : table.columns) state.reals["series/" + source + "/" + name] = col;
+    for (const auto& [name, col] : table.columns)
+      state.reals["series/" + source + "/" + name] = col;
   }
 }
 

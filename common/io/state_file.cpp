@@ -18,7 +18,8 @@ constexpr const char* kBytes = "bytes:";
 // HDF5 reads '/' in a name as a group path; keys may contain it, so it is escaped.
 std::string escape(const std::string& key) {
   std::string out;
-  for (char c : key) out += c == '/' ? std::string("%2F") : c == '%' ? std::string("%25") : std::string(1, c);
+  for (char c : key)
+    out += c == '/' ? std::string("%2F") : c == '%' ? std::string("%25") : std::string(1, c);
   return out;
 }
 
@@ -44,7 +45,8 @@ struct Writer {
                hsize_t n) {
     hid_t space = H5Screate_simple(1, &n, nullptr);
     hid_t set = H5Dcreate2(file, name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-    bool ok = set >= 0 && (n == 0 || H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0);
+    bool ok =
+        set >= 0 && (n == 0 || H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0);
     if (set >= 0) H5Dclose(set);
     H5Sclose(space);
     if (!ok) throw std::runtime_error(fmt::format("{}: cannot write dataset {}", path, name));
@@ -140,7 +142,8 @@ State read_state(const std::string& path) {
       if (n.starts_with(kReal))
         s.reals[unescape(n.substr(5))] = read_array<double>(file, n, H5T_NATIVE_DOUBLE, path);
       else if (n.starts_with(kInt))
-        s.integers[unescape(n.substr(4))] = read_array<std::uint64_t>(file, n, H5T_NATIVE_UINT64, path);
+        s.integers[unescape(n.substr(4))] =
+            read_array<std::uint64_t>(file, n, H5T_NATIVE_UINT64, path);
       else if (n.starts_with(kBytes)) {
         auto v = read_array<std::uint8_t>(file, n, H5T_NATIVE_UINT8, path);
         s.bytes[unescape(n.substr(6))] = std::string(v.begin(), v.end());

@@ -1,14 +1,14 @@
-#include "common/run/memory.hpp"
 #include "common/participant/main.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "common/error/error.hpp"
 #include "common/log/log.hpp"
 #include "common/participant/solver.hpp"
+#include "common/run/memory.hpp"
 #include "common/scene/scene.hpp"
 #include "common/version.hpp"
 
@@ -22,19 +22,21 @@ int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory)
   app.require_subcommand(1);
 
   ServeOptions serve_opts;
-  auto* connect = app.add_subcommand("connect", "Play a role in a run driven by the orchestrator "
-                                                "(the orchestrator launches this)");
-  connect->add_option("--endpoint", serve_opts.endpoint, "The orchestrator's endpoint")
-      ->required();
+  auto* connect = app.add_subcommand("connect",
+                                     "Play a role in a run driven by the orchestrator "
+                                     "(the orchestrator launches this)");
+  connect->add_option("--endpoint", serve_opts.endpoint, "The orchestrator's endpoint")->required();
   connect->add_option("--role", serve_opts.role, "Role in the run: lbm, dem or shell")
       ->required()
       ->check(CLI::IsMember({"lbm", "dem", "shell"}));
   connect->add_option("--run-id", serve_opts.run_id, "The run's id")->required();
-  connect->add_option("--keys", serve_opts.keys_file,
-                      "CurveZMQ key file of the run (tcp:// endpoints)")
+  connect
+      ->add_option("--keys", serve_opts.keys_file,
+                   "CurveZMQ key file of the run (tcp:// endpoints)")
       ->check(CLI::ExistingFile);
-  connect->add_option("--idle-timeout", serve_opts.idle_timeout_s,
-                      "Exit if the orchestrator is silent this long (s)")
+  connect
+      ->add_option("--idle-timeout", serve_opts.idle_timeout_s,
+                   "Exit if the orchestrator is silent this long (s)")
       ->capture_default_str();
 
   std::string scene_file, out_dir = "runs/" + info.name;
@@ -49,8 +51,9 @@ int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory)
   std::uint64_t from_window = 0;
   double tolerance = 0;
   auto* replay_cmd = app.add_subcommand(
-      "replay", "Feed this program the inputs of a recorded run (orchestrator run --record) with "
-                "no other process, and compare its outputs with the recording");
+      "replay",
+      "Feed this program the inputs of a recorded run (orchestrator run --record) with "
+      "no other process, and compare its outputs with the recording");
   replay_cmd->add_option("TRACE", trace_file, "RUN_DIR/trace/<role>.trace")
       ->required()
       ->check(CLI::ExistingFile);
@@ -68,8 +71,8 @@ int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory)
     auto scene = scene::Scene::from_file(scene_file);
     data::Payload initial;
     auto step = solver->configure({scene, info.default_role, "", {}}, initial);
-    std::cout << fmt::format("{}: {} is valid; stable step {:.6g} s ({})\n", info.name,
-                             scene_file, step.dt, step.criterion);
+    std::cout << fmt::format("{}: {} is valid; stable step {:.6g} s ({})\n", info.name, scene_file,
+                             step.dt, step.criterion);
     return 0;
   } catch (const SceneError& e) {
     log::error(e.what());

@@ -27,7 +27,7 @@ int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory)
 
 struct ServeOptions {
   std::string endpoint, role, run_id;
-  std::string keys_file;  // CurveZMQ client keys, for tcp:// endpoints
+  std::string keys_file;        // CurveZMQ client keys, for tcp:// endpoints
   double idle_timeout_s = 600;  // exit if the orchestrator says nothing for this long
 };
 

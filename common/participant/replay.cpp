@@ -35,8 +35,8 @@ std::optional<std::string> differ(const std::string& name, const std::vector<T>&
     return fmt::format("{} has {} values, recorded {}", name, got.size(), want.size());
   for (std::size_t i = 0; i < got.size(); ++i)
     if (!close(static_cast<double>(got[i]), static_cast<double>(want[i]), tol))
-      return fmt::format("{}[{}] = {:.17g}, recorded {:.17g}", name, i,
-                         static_cast<double>(got[i]), static_cast<double>(want[i]));
+      return fmt::format("{}[{}] = {:.17g}, recorded {:.17g}", name, i, static_cast<double>(got[i]),
+                         static_cast<double>(want[i]));
   return std::nullopt;
 }
 
@@ -48,13 +48,12 @@ std::optional<std::string> compare(const v1::Report& got, const v1::Report& want
   if ((d = differ("grains.id", g.grains.id, w.grains.id, 0))) return d;
   if ((d = differ("grains.position", g.grains.position, w.grains.position, tol))) return d;
   if ((d = differ("grains.velocity", g.grains.velocity, w.grains.velocity, tol))) return d;
-  if ((d = differ("grains.angular_velocity", g.grains.angular_velocity,
-                  w.grains.angular_velocity, tol)))
+  if ((d = differ("grains.angular_velocity", g.grains.angular_velocity, w.grains.angular_velocity,
+                  tol)))
     return d;
   if ((d = differ("grain_loads.id", g.grain_loads.id, w.grain_loads.id, 0))) return d;
   if ((d = differ("grain_loads.force", g.grain_loads.force, w.grain_loads.force, tol))) return d;
-  if ((d = differ("grain_loads.torque", g.grain_loads.torque, w.grain_loads.torque, tol)))
-    return d;
+  if ((d = differ("grain_loads.torque", g.grain_loads.torque, w.grain_loads.torque, tol))) return d;
   if ((d = differ("nodes.id", g.nodes.id, w.nodes.id, 0))) return d;
   if ((d = differ("nodes.position", g.nodes.position, w.nodes.position, tol))) return d;
   if ((d = differ("nodes.velocity", g.nodes.velocity, w.nodes.velocity, tol))) return d;
@@ -73,8 +72,8 @@ std::optional<std::string> compare(const v1::Report& got, const v1::Report& want
 v1::Envelope parse(const trace::Record& r, const std::string& path) {
   v1::Envelope e;
   if (!e.ParseFromString(r.bytes))
-    throw std::runtime_error(fmt::format("{}: a record of window {} is not an Envelope", path,
-                                         r.window));
+    throw std::runtime_error(
+        fmt::format("{}: a record of window {} is not an Envelope", path, r.window));
   return e;
 }
 
@@ -114,10 +113,10 @@ int replay(Solver& solver, const std::string& path, std::uint64_t from_window, d
       windows = in.advance().window() + 1;
       if (in.advance().window() < from_window || !recorded || !recorded->has_report()) continue;
       if (auto d = compare(reply.report(), recorded->report(), tol)) {
-        std::cout << fmt::format("{}: first difference at window {} interval {}: {} (tolerance "
-                                 "{:g})\n",
-                                 path, in.advance().window(), in.advance().exchange() + 1, *d,
-                                 tol);
+        std::cout << fmt::format(
+            "{}: first difference at window {} interval {}: {} (tolerance "
+            "{:g})\n",
+            path, in.advance().window(), in.advance().exchange() + 1, *d, tol);
         return 1;
       }
       ++compared;
@@ -130,9 +129,10 @@ int replay(Solver& solver, const std::string& path, std::uint64_t from_window, d
       break;
     }  // Checkpoint requests are not replayed: they would overwrite the recorded run's files.
   }
-  std::cout << fmt::format("{}: replayed {} windows; {} replies compared from window {}, all "
-                           "equal to the recording (tolerance {:g})\n",
-                           path, windows, compared, from_window, tol);
+  std::cout << fmt::format(
+      "{}: replayed {} windows; {} replies compared from window {}, all "
+      "equal to the recording (tolerance {:g})\n",
+      path, windows, compared, from_window, tol);
   return 0;
 }
 

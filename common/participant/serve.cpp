@@ -81,10 +81,14 @@ class Server {
   void handle(const v1::Envelope& env) {
     try {
       switch (env.body_case()) {
-        case v1::Envelope::kConfigure: return configure(env.configure());
-        case v1::Envelope::kAdvance: return advance(env.advance());
-        case v1::Envelope::kCheckpoint: return checkpoint(env.checkpoint());
-        case v1::Envelope::kRestore: return restore(env.restore());
+        case v1::Envelope::kConfigure:
+          return configure(env.configure());
+        case v1::Envelope::kAdvance:
+          return advance(env.advance());
+        case v1::Envelope::kCheckpoint:
+          return checkpoint(env.checkpoint());
+        case v1::Envelope::kRestore:
+          return restore(env.restore());
         default:
           reply_error(fmt::format("unexpected {}; a solver accepts Configure, Advance, "
                                   "Checkpoint, Restore or Shutdown",

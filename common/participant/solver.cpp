@@ -18,12 +18,14 @@ double Interval::t_start() const {
 
 double Interval::t_end() const {
   // The end of the last interval of window w is the start of window w + 1, exactly.
-  return exchange + 1 == exchanges ? coupling::interval_start(window + 1, 0, exchanges, window_dt)
-                                   : coupling::interval_start(window, exchange + 1, exchanges,
-                                                              window_dt);
+  return exchange + 1 == exchanges
+             ? coupling::interval_start(window + 1, 0, exchanges, window_dt)
+             : coupling::interval_start(window, exchange + 1, exchanges, window_dt);
 }
 
-std::string Solver::version() const { return kVersion; }
+std::string Solver::version() const {
+  return kVersion;
+}
 
 std::vector<std::string> Solver::write_checkpoint(const std::string&) {
   throw SolverError(program() + " cannot write checkpoints yet (capability 'checkpoint' missing)");

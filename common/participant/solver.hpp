@@ -66,8 +66,7 @@ class Solver {
   virtual Diagnostics report() = 0;
   // Write the whole state under `directory`; return the files written (relative paths).
   virtual std::vector<std::string> write_checkpoint(const std::string& directory);
-  virtual void read_checkpoint(const std::string& directory,
-                               const std::vector<std::string>& files);
+  virtual void read_checkpoint(const std::string& directory, const std::vector<std::string>& files);
   virtual void finalize() {}
 };
 

@@ -39,10 +39,11 @@ int run_standalone(Solver& solver, const ProgramInfo& info, const std::string& s
   const coupling::RolePlan& role = info.default_role == "lbm"   ? plan.lbm
                                    : info.default_role == "dem" ? plan.dem
                                                                 : plan.shell;
-  log::info(fmt::format("{} windows of {:.6g} s ({}); {} step(s) of {:.6g} s each, stable step "
-                        "{:.6g} s set by {}",
-                        plan.windows, plan.window_dt, plan.window_reason,
-                        role.steps_per_interval, role.dt, step.dt, step.criterion));
+  log::info(
+      fmt::format("{} windows of {:.6g} s ({}); {} step(s) of {:.6g} s each, stable step "
+                  "{:.6g} s set by {}",
+                  plan.windows, plan.window_dt, plan.window_reason, role.steps_per_interval,
+                  role.dt, step.dt, step.criterion));
 
   io::Series series;
   run::Progress progress(info.name, plan.windows, plan.end_time());
@@ -82,8 +83,8 @@ int run_standalone(Solver& solver, const ProgramInfo& info, const std::string& s
       {"wall_seconds", wall},
   };
   std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
-  log::info(fmt::format("done: {} windows in {:.3g} s; outputs in {}", plan.windows, wall,
-                        out_dir));
+  log::info(
+      fmt::format("done: {} windows in {:.3g} s; outputs in {}", plan.windows, wall, out_dir));
   return 0;
 }
 

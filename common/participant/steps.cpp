@@ -13,12 +13,10 @@ namespace dfb::participant {
 
 void run_advance(Solver& solver, const protocol::v1::Advance& a, data::Payload& inputs,
                  data::Payload& outputs, protocol::v1::Envelope& reply) {
-  if (a.exchanges() == 0 || a.exchange() >= a.exchanges() || a.steps() == 0 ||
-      !(a.window_dt() > 0))
+  if (a.exchanges() == 0 || a.exchange() >= a.exchanges() || a.steps() == 0 || !(a.window_dt() > 0))
     throw ProtocolError(fmt::format("malformed Advance: exchange {} of {}, {} steps, window {} s",
                                     a.exchange(), a.exchanges(), a.steps(), a.window_dt()));
-  Interval iv{a.window(), a.exchange(), a.exchanges(), a.window_dt(), a.steps(),
-              a.report_fields()};
+  Interval iv{a.window(), a.exchange(), a.exchanges(), a.window_dt(), a.steps(), a.report_fields()};
   protocol::from_proto(a.inputs(), inputs);
   outputs = data::Payload{};
   auto start = std::chrono::steady_clock::now();

@@ -37,8 +37,8 @@ std::string reference_markdown(const Schema& schema) {
       "are written `path[]`.\n";
   for (const Key& top : schema.keys()) {
     if (!top.parent().empty()) continue;
-    out += fmt::format("\n## `{}`{}\n\n{}\n\n", top.path, top.required ? " (required)" : "",
-                       top.doc);
+    out +=
+        fmt::format("\n## `{}`{}\n\n{}\n\n", top.path, top.required ? " (required)" : "", top.doc);
     out += "| key | type | unit | default | allowed | description |\n";
     out += "|---|---|---|---|---|---|\n";
     for (const Key& k : schema.keys()) {
@@ -46,10 +46,11 @@ std::string reference_markdown(const Schema& schema) {
           !k.path.starts_with(top.path + "[]"))
         continue;
       if (&k == &top) continue;
-      std::string def = k.required ? "**required**" : (k.default_value ? "`" + *k.default_value + "`" : "");
+      std::string def =
+          k.required ? "**required**" : (k.default_value ? "`" + *k.default_value + "`" : "");
       if (k.type == Type::section || k.type == Type::list || k.type == Type::opaque) def = "";
-      out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.path, type_name(k.type),
-                         k.unit, def, escape(allowed(k)), escape(k.doc));
+      out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.path, type_name(k.type), k.unit,
+                         def, escape(allowed(k)), escape(k.doc));
     }
   }
   return out;

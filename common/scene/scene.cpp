@@ -55,8 +55,12 @@ Scene Scene::from_text(const std::string& text, const std::string& file) {
 Node Scene::root() const {
   return Node(data_, std::make_shared<const YAML::Node>(data_->root), "", "");
 }
-const std::string& Scene::file() const { return data_->file; }
-const std::string& Scene::text() const { return data_->text; }
+const std::string& Scene::file() const {
+  return data_->file;
+}
+const std::string& Scene::text() const {
+  return data_->text;
+}
 
 Node::Node(std::shared_ptr<const SceneData> data, std::shared_ptr<const YAML::Node> yaml,
            std::string path, std::string schema_path)
@@ -102,8 +106,7 @@ YAML::Node value_or_default(const Node& node, bool present, const YAML::Node& gi
                             const Key& key) {
   if (present) return given;
   if (!key.default_value)
-    throw SceneError(fmt::format("{}: required key missing ({})", node.where(key.name()),
-                                 key.doc));
+    throw SceneError(fmt::format("{}: required key missing ({})", node.where(key.name()), key.doc));
   return YAML::Load(*key.default_value);
 }
 

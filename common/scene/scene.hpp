@@ -29,7 +29,7 @@ class Node {
   bool boolean(const std::string& key) const;
   std::string string(const std::string& key) const;  // also for choice keys
   std::array<double, 3> vec3(const std::string& key) const;
-  Node section(const std::string& key) const;      // an absent section gives defaults
+  Node section(const std::string& key) const;  // an absent section gives defaults
   std::vector<Node> list(const std::string& key) const;
   std::string opaque_yaml(const std::string& key) const;  // "" if absent
   // "FILE:LINE:COL: PATH" of a key (or of this node when key is empty), for error messages.
@@ -45,8 +45,8 @@ class Node {
   YAML::Node value(const std::string& key, int type) const;  // file value or schema default
   std::shared_ptr<const SceneData> data_;
   std::shared_ptr<const YAML::Node> yaml_;  // null for an absent section
-  std::string path_;         // "fluid.regions[2]"
-  std::string schema_path_;  // "fluid.regions[]"
+  std::string path_;                        // "fluid.regions[2]"
+  std::string schema_path_;                 // "fluid.regions[]"
 };
 
 class Scene {

@@ -34,9 +34,7 @@ struct Builder {
     k.required = required;
     s.add(std::move(k));
   }
-  void list(const std::string& path, const std::string& doc) {
-    s.add(key(path, Type::list, doc));
-  }
+  void list(const std::string& path, const std::string& doc) { s.add(key(path, Type::list, doc)); }
   void opaque(const std::string& path, const std::string& doc) {
     s.add(key(path, Type::opaque, doc));
   }
@@ -175,8 +173,9 @@ void declare_walls(Builder& b) {
             "box or cylinder: grains kept inside (true) or outside (false).");
   b.vec3("walls[].axis", "", "[1, 0, 0]", "Axis direction of the cylinder.");
   b.num("walls[].radius", "m", "1", kPositive, "Radius of the cylinder.");
-  b.boolean("walls[].cut", "false",
-            "Keep only the part of the cylinder where (p - point) . cut_normal <= 0 (a half pipe).");
+  b.boolean(
+      "walls[].cut", "false",
+      "Keep only the part of the cylinder where (p - point) . cut_normal <= 0 (a half pipe).");
   b.vec3("walls[].cut_normal", "", "[0, 0, 1]", "Normal of the cut (cylinder).");
 }
 
@@ -225,8 +224,7 @@ void declare_coupling(Builder& b) {
   b.choice("coupling.schedule", "sequential", {"sequential", "concurrent"},
            "sequential: the DEM waits for the window's hydrodynamic loads. concurrent: the loads "
            "act one window late, so the LBM and the DEM/shell pair compute at the same time.");
-  b.integer("coupling.window_lbm_steps", "1", Range{1, 1e6},
-            "LBM steps per coupling window.");
+  b.integer("coupling.window_lbm_steps", "1", Range{1, 1e6}, "LBM steps per coupling window.");
   b.num("coupling.window", "s", "0", kNonNegative,
         "Window length when no LBM runs; 0 takes the DEM (or shell) step times "
         "coupling.dem_steps_per_exchange.");

@@ -10,15 +10,24 @@ namespace dfb::scene {
 
 const char* type_name(Type type) {
   switch (type) {
-    case Type::number: return "number";
-    case Type::integer: return "integer";
-    case Type::boolean: return "boolean";
-    case Type::string: return "string";
-    case Type::choice: return "choice";
-    case Type::vec3: return "vector [x, y, z]";
-    case Type::section: return "section";
-    case Type::list: return "list of sections";
-    case Type::opaque: return "map (passed through)";
+    case Type::number:
+      return "number";
+    case Type::integer:
+      return "integer";
+    case Type::boolean:
+      return "boolean";
+    case Type::string:
+      return "string";
+    case Type::choice:
+      return "choice";
+    case Type::vec3:
+      return "vector [x, y, z]";
+    case Type::section:
+      return "section";
+    case Type::list:
+      return "list of sections";
+    case Type::opaque:
+      return "map (passed through)";
   }
   return "?";
 }
@@ -30,7 +39,9 @@ bool Range::contains(double v) const {
   return true;
 }
 
-bool Range::bounded() const { return std::isfinite(lo) || std::isfinite(hi); }
+bool Range::bounded() const {
+  return std::isfinite(lo) || std::isfinite(hi);
+}
 
 std::string Range::describe() const {
   auto num = [](double v) {

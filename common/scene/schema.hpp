@@ -36,7 +36,7 @@ struct Range {
 struct Key {
   std::string path;  // "fluid.rheology.yield_stress"; list items: "fluid.regions[].min"
   Type type = Type::number;
-  std::string unit;  // SI unit, "" for dimensionless or not applicable
+  std::string unit;                          // SI unit, "" for dimensionless or not applicable
   std::optional<std::string> default_value;  // YAML text of the default; nullopt: see required
   bool required = false;  // must be given whenever its parent section (or list item) is present
   Range range;

@@ -49,9 +49,8 @@ struct Walker {
       return;
     }
     if (!k.range.contains(v))
-      problems.push_back(fmt::format("{}: {} is out of range; allowed: {}{}", at(n, path),
-                                     dump(n), k.range.describe(),
-                                     k.unit.empty() ? "" : " " + k.unit));
+      problems.push_back(fmt::format("{}: {} is out of range; allowed: {}{}", at(n, path), dump(n),
+                                     k.range.describe(), k.unit.empty() ? "" : " " + k.unit));
   }
 
   static std::string dump(const YAML::Node& n) {
@@ -65,23 +64,33 @@ struct Walker {
                    const Key& k) {
     switch (k.type) {
       case Type::number:
-      case Type::integer: check_number(n, path, k); break;
+      case Type::integer:
+        check_number(n, path, k);
+        break;
       case Type::boolean:
         try {
           (void)n.as<bool>();
         } catch (const YAML::Exception&) {
-          problems.push_back(fmt::format("{}: expected true or false, got '{}'", at(n, path),
-                                         dump(n)));
+          problems.push_back(
+              fmt::format("{}: expected true or false, got '{}'", at(n, path), dump(n)));
         }
         break;
       case Type::string:
         if (!n.IsScalar())
           problems.push_back(fmt::format("{}: expected text, got '{}'", at(n, path), dump(n)));
         break;
-      case Type::choice: check_choice(n, path, k); break;
-      case Type::vec3: check_vec3(n, path, k); break;
-      case Type::section: walk_map(n, path, spath); break;
-      case Type::list: check_list(n, path, spath); break;
+      case Type::choice:
+        check_choice(n, path, k);
+        break;
+      case Type::vec3:
+        check_vec3(n, path, k);
+        break;
+      case Type::section:
+        walk_map(n, path, spath);
+        break;
+      case Type::list:
+        check_list(n, path, spath);
+        break;
       case Type::opaque:
         if (!n.IsMap())
           problems.push_back(fmt::format("{}: expected a map of options", at(n, path)));
@@ -105,14 +114,13 @@ struct Walker {
     for (std::size_t i = 0; ok && i < 3; ++i) ok = as_number(n[i], v) && std::isfinite(v);
     if (!ok)
       problems.push_back(fmt::format("{}: expected three numbers [x, y, z]{}, got '{}'",
-                                     at(n, path), k.unit.empty() ? "" : " in " + k.unit,
-                                     dump(n)));
+                                     at(n, path), k.unit.empty() ? "" : " in " + k.unit, dump(n)));
   }
 
   void check_list(const YAML::Node& n, const std::string& path, const std::string& spath) {
     if (!n.IsSequence()) {
-      problems.push_back(fmt::format("{}: expected a list (items starting with '- ')",
-                                     at(n, path)));
+      problems.push_back(
+          fmt::format("{}: expected a list (items starting with '- ')", at(n, path)));
       return;
     }
     for (std::size_t i = 0; i < n.size(); ++i)
@@ -142,11 +150,10 @@ struct Walker {
       const Key* k = schema.find(schild);
       if (!k) {
         auto guess = nearest(name, names);
-        problems.push_back(fmt::format("{}: unknown key{}; allowed keys{}: {}",
-                                       at(item.first, child),
-                                       guess ? "; did you mean '" + *guess + "'?" : "",
-                                       path.empty() ? " at the top level" : " in " + path,
-                                       join(names)));
+        problems.push_back(
+            fmt::format("{}: unknown key{}; allowed keys{}: {}", at(item.first, child),
+                        guess ? "; did you mean '" + *guess + "'?" : "",
+                        path.empty() ? " at the top level" : " in " + path, join(names)));
         continue;
       }
       if (item.second.IsNull() && k->type != Type::section) {
@@ -158,10 +165,9 @@ struct Walker {
     }
     for (const Key* c : children)
       if (c->required && !n[c->name()].IsDefined())
-        problems.push_back(fmt::format("{}: required {} '{}' is missing ({})",
-                                       at(n, path.empty() ? "(top level)" : path),
-                                       c->type == Type::section ? "section" : "key", c->name(),
-                                       c->doc));
+        problems.push_back(fmt::format(
+            "{}: required {} '{}' is missing ({})", at(n, path.empty() ? "(top level)" : path),
+            c->type == Type::section ? "section" : "key", c->name(), c->doc));
   }
 };
 
@@ -171,9 +177,10 @@ std::vector<std::string> validate(const Schema& schema, const YAML::Node& root,
                                   const std::string& file) {
   Walker w{schema, file, {}};
   if (!root.IsDefined() || root.IsNull()) {
-    w.problems.push_back(fmt::format("{}: the scene is empty; it needs at least a 'run' section "
-                                     "with 'duration'",
-                                     file));
+    w.problems.push_back(
+        fmt::format("{}: the scene is empty; it needs at least a 'run' section "
+                    "with 'duration'",
+                    file));
     return w.problems;
   }
   w.walk_map(root, "", "");

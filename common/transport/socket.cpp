@@ -2,14 +2,12 @@
 
 #include <fmt/format.h>
 #include <google/protobuf/message_lite.h>
-
-#include <zmq.hpp>
-
 #include <sys/stat.h>
 
 #include <atomic>
 #include <fstream>
 #include <thread>
+#include <zmq.hpp>
 
 #include "common/error/error.hpp"
 #include "common/log/log.hpp"
@@ -24,13 +22,18 @@ Received::Received() : buffer_(std::make_unique<Buffer>()) {}
 Received::~Received() = default;
 Received::Received(Received&&) noexcept = default;
 Received& Received::operator=(Received&&) noexcept = default;
-const void* Received::data() const { return buffer_->message.data(); }
-std::size_t Received::size() const { return buffer_->message.size(); }
+const void* Received::data() const {
+  return buffer_->message.data();
+}
+std::size_t Received::size() const {
+  return buffer_->message.size();
+}
 
 // The ZAP handler (RFC 27) of a CURVE server: admits exactly one client public key.
 class Authenticator {
  public:
-  Authenticator(zmq::context_t& ctx, const std::string& client_public) : socket_(ctx, zmq::socket_type::rep) {
+  Authenticator(zmq::context_t& ctx, const std::string& client_public)
+      : socket_(ctx, zmq::socket_type::rep) {
     socket_.bind("inproc://zeromq.zap.01");
     allowed_.resize(32);
     zmq_z85_decode(reinterpret_cast<std::uint8_t*>(allowed_.data()), client_public.c_str());
@@ -53,8 +56,8 @@ class Authenticator {
       } while (frames.back().more());
       if (frames.size() < 6) continue;
       const std::string address = frames[3].to_string(), mechanism = frames[5].to_string();
-      const bool ok = mechanism == "CURVE" && frames.size() >= 7 &&
-                      frames[6].to_string() == allowed_;
+      const bool ok =
+          mechanism == "CURVE" && frames.size() >= 7 && frames[6].to_string() == allowed_;
       if (!ok)
         log::warn(fmt::format("refused an unauthenticated peer from {} (mechanism {}{})", address,
                               mechanism, mechanism == "CURVE" ? ", unknown client key" : ""));
@@ -62,7 +65,8 @@ class Authenticator {
       socket_.send(zmq::str_buffer("1.0"), zmq::send_flags::sndmore);
       socket_.send(frames[1], zmq::send_flags::sndmore);
       socket_.send(zmq::buffer(code, 3), zmq::send_flags::sndmore);
-      socket_.send(zmq::buffer(std::string(ok ? "OK" : "unknown client key")), zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string(ok ? "OK" : "unknown client key")),
+                   zmq::send_flags::sndmore);
       socket_.send(zmq::str_buffer(""), zmq::send_flags::sndmore);
       socket_.send(zmq::str_buffer(""), zmq::send_flags::none);
     }
@@ -120,8 +124,8 @@ zmq::message_t serialize(const google::protobuf::MessageLite& message) {
   const std::size_t size = message.ByteSizeLong();
   zmq::message_t frame(size);
   if (!message.SerializeToArray(frame.data(), static_cast<int>(size)))
-    throw ProtocolError(fmt::format("could not serialize a {} of {} bytes",
-                                    message.GetTypeName(), size));
+    throw ProtocolError(
+        fmt::format("could not serialize a {} of {} bytes", message.GetTypeName(), size));
   return frame;
 }
 
@@ -155,7 +159,9 @@ Hub::Hub(const std::string& endpoint, const CurveKeys* curve)
 }
 
 Hub::~Hub() = default;
-std::string Hub::endpoint() const { return impl_->endpoint; }
+std::string Hub::endpoint() const {
+  return impl_->endpoint;
+}
 
 void Hub::send(const std::string& peer, const google::protobuf::MessageLite& message) {
   zmq::message_t frame = serialize(message);

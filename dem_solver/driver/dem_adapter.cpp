@@ -25,7 +25,8 @@ class DemSolver : public participant::Solver {
 
   participant::TimeStep configure(const participant::ConfigureContext& ctx,
                                   data::Payload& initial) override {
-    std::mt19937_64 rng(static_cast<std::uint64_t>(ctx.scene.root().section("run").integer("seed")));
+    std::mt19937_64 rng(
+        static_cast<std::uint64_t>(ctx.scene.root().section("run").integer("seed")));
     sw_.emplace(build_world(ctx.scene.root(), rng));
     with_nodes_ = ctx.coupled("dem-shell");
     to_lbm_ = ctx.coupled("lbm-dem");
@@ -69,7 +70,8 @@ class DemSolver : public participant::Solver {
     }
     // Exactly `steps` equal steps: the time of each comes from integers via the interval.
     for (std::uint32_t s = 0; s < iv.steps; ++s) w.step(iv.dt());
-    if (auto d = check_divergence(w, limits_, std::nan(""))) throw SolverError(d->message, d->criterion);
+    if (auto d = check_divergence(w, limits_, std::nan("")))
+      throw SolverError(d->message, d->criterion);
     if (in.has_nodes) {
       out.has_node_loads = true;
       const auto forces = w.node_forces();
@@ -142,8 +144,8 @@ class DemSolver : public participant::Solver {
  private:
   participant::TimeStep time_step() const {
     try {
-      auto ts = recommend_time_step(sw_->world, sw_->impact_speed, sw_->time_step_safety,
-                                    with_nodes_);
+      auto ts =
+          recommend_time_step(sw_->world, sw_->impact_speed, sw_->time_step_safety, with_nodes_);
       return {ts.dt, ts.limit};
     } catch (const std::exception& e) {
       throw SolverError(std::string("no DEM time step: ") + e.what(), "grains");
@@ -175,6 +177,8 @@ class DemSolver : public participant::Solver {
 
 }  // namespace
 
-std::unique_ptr<participant::Solver> make_dem_solver() { return std::make_unique<DemSolver>(); }
+std::unique_ptr<participant::Solver> make_dem_solver() {
+  return std::make_unique<DemSolver>();
+}
 
 }  // namespace dfb::dem

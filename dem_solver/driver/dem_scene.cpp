@@ -12,14 +12,16 @@
 namespace dfb::dem {
 namespace {
 
-Vec3 v3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+Vec3 v3(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
 
 Wall make_wall(const scene::Node& w) {
   const std::string type = w.string("type");
   if (type == "plane") return Plane{v3(w.vec3("point")), v3(w.vec3("normal"))};
   if (type == "box") return Box{v3(w.vec3("min")), v3(w.vec3("max")), w.boolean("inside")};
   return Cylinder{v3(w.vec3("point")), v3(w.vec3("axis")), w.number("radius"),
-                  w.boolean("inside"), w.boolean("cut"), v3(w.vec3("cut_normal"))};
+                  w.boolean("inside"), w.boolean("cut"),   v3(w.vec3("cut_normal"))};
 }
 
 // The viscoelastic damping constant A that gives the scene's restitution coefficient at the
@@ -39,8 +41,8 @@ SceneWorld build_world(const scene::Node& root, std::mt19937_64& rng) {
   const double slope = g.number("slope_deg") * M_PI / 180, gm = g.number("magnitude");
   WorldConfig cfg;
   cfg.gravity = {gm * std::sin(slope), 0.0, -gm * std::cos(slope)};
-  cfg.integrator = grains.string("integrator") == "verlet" ? Integrator::kVelocityVerlet
-                                                           : Integrator::kGear5;
+  cfg.integrator =
+      grains.string("integrator") == "verlet" ? Integrator::kVelocityVerlet : Integrator::kGear5;
   SceneWorld sw{World(cfg), grains.number("impact_speed"), grains.number("time_step_safety"),
                 grains.number("max_overlap_ratio")};
 

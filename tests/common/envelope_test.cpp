@@ -1,8 +1,9 @@
 // Unit tests of the envelope checks: version, run id, sequence, parse failures, body types.
+#include "common/protocol/envelope.hpp"
+
 #include <gtest/gtest.h>
 
 #include "common/error/error.hpp"
-#include "common/protocol/envelope.hpp"
 #include "messages.pb.h"
 
 namespace {
@@ -41,8 +42,9 @@ TEST(Envelope, RefusesAnotherRunId) {
     in.open(bytes.data(), bytes.size(), got);
     FAIL() << "accepted a message of another run";
   } catch (const ProtocolError& err) {
-    EXPECT_STREQ(err.what(), "refused a message from 'dem': run id 'run-b', expected 'run-a' "
-                             "(a program of another run?)");
+    EXPECT_STREQ(err.what(),
+                 "refused a message from 'dem': run id 'run-b', expected 'run-a' "
+                 "(a program of another run?)");
   }
 }
 

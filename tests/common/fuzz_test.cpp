@@ -26,11 +26,21 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
     if (s.empty()) s.push_back(static_cast<char>(byte(rng)));
     std::size_t at = rng() % s.size();
     switch (kind(rng)) {
-      case 0: s[at] = static_cast<char>(s[at] ^ (1 << (rng() % 8))); break;  // bit flip
-      case 1: s[at] = static_cast<char>(byte(rng)); break;                  // random byte
-      case 2: s.erase(at, 1 + rng() % 8); break;                            // delete
-      case 3: s.insert(at, std::string(1 + rng() % 4, static_cast<char>(byte(rng)))); break;
-      case 4: s.resize(at); break;                                          // truncate
+      case 0:
+        s[at] = static_cast<char>(s[at] ^ (1 << (rng() % 8)));
+        break;  // bit flip
+      case 1:
+        s[at] = static_cast<char>(byte(rng));
+        break;  // random byte
+      case 2:
+        s.erase(at, 1 + rng() % 8);
+        break;  // delete
+      case 3:
+        s.insert(at, std::string(1 + rng() % 4, static_cast<char>(byte(rng))));
+        break;
+      case 4:
+        s.resize(at);
+        break;  // truncate
     }
   }
   return s;

@@ -46,7 +46,8 @@ TEST(Series, WritesHdf5ThatReadsBack) {
   s.append("shell", 1.0, {{"force", 4.0}});
   s.set_unit("force", "N");
   auto path = (std::filesystem::temp_directory_path() /
-               ("dfb-series-" + std::to_string(::getpid()) + ".h5")).string();
+               ("dfb-series-" + std::to_string(::getpid()) + ".h5"))
+                  .string();
   s.write_hdf5(path);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
   EXPECT_EQ(read_dataset(path, "/shell/time"), (std::vector<double>{0.5, 1.0}));
@@ -70,8 +71,9 @@ TEST(Progress, LineShowsTimeRateAndEta) {
   EXPECT_EQ(p.line(250, 0.25, 5.0),
             "orchestrator: window 250/1000  t = 0.25/1 s  50 windows/s  ETA 15 s");
   EXPECT_EQ(p.line(0, 0, 0), "orchestrator: window 0/1000  t = 0/1 s  0 windows/s  ETA ?");
-  EXPECT_EQ(p.line(10, 0.01, 60), "orchestrator: window 10/1000  t = 0.01/1 s  0.167 windows/s  "
-                                  "ETA 99 min");
+  EXPECT_EQ(p.line(10, 0.01, 60),
+            "orchestrator: window 10/1000  t = 0.01/1 s  0.167 windows/s  "
+            "ETA 99 min");
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Unit tests of the window arithmetic (common/coupling/plan.hpp).
-#include <gtest/gtest.h>
-
 #include "common/coupling/plan.hpp"
+
+#include <gtest/gtest.h>
 
 namespace {
 using namespace dfb::coupling;

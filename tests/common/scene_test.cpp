@@ -1,4 +1,6 @@
 // Unit tests of scene validation; they assert on the message text users see.
+#include "common/scene/scene.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -6,7 +8,6 @@
 
 #include "common/error/error.hpp"
 #include "common/scene/reference.hpp"
-#include "common/scene/scene.hpp"
 #include "common/scene/schema.hpp"
 
 namespace {

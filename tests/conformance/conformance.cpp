@@ -10,13 +10,13 @@
 // bit for bit like the straight run; Shutdown gives Goodbye and exit status 0.
 // --expect-refusal: for a program that must refuse the scene (physics not built): Hello, an
 // Error naming the reason, then a clean shutdown.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
-#include <map>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "common/protocol/envelope.hpp"
@@ -117,9 +117,13 @@ int main(int argc, char** argv) {
   std::string program, role, scene_file;
   int windows = 6;
   bool expect_refusal = false;
-  app.add_option("PROGRAM", program, "The executable to check")->required()->check(CLI::ExistingFile);
+  app.add_option("PROGRAM", program, "The executable to check")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--role", role, "lbm, dem or shell")->required();
-  app.add_option("--scene", scene_file, "A scene the program can run")->required()->check(CLI::ExistingFile);
+  app.add_option("--scene", scene_file, "A scene the program can run")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--windows", windows, "Windows to advance (even)")->capture_default_str();
   app.add_flag("--expect-refusal", expect_refusal, "The program must refuse the scene");
   CLI11_PARSE(app, argc, argv);
@@ -137,9 +141,9 @@ int main(int argc, char** argv) {
   check(hello.has_hello() && hello.hello().role() == role, "Hello with the role",
         hello.has_hello() ? hello.hello().program() : "no Hello within 10 s");
   if (!hello.has_hello()) return 1;
-  const bool can_checkpoint = std::find(hello.hello().capabilities().begin(),
-                                        hello.hello().capabilities().end(),
-                                        "checkpoint") != hello.hello().capabilities().end();
+  const bool can_checkpoint =
+      std::find(hello.hello().capabilities().begin(), hello.hello().capabilities().end(),
+                "checkpoint") != hello.hello().capabilities().end();
 
   v1::Envelope bad = configure(*a, "run: [unclosed", "bad.yaml");
   check(bad.has_error() && !a->child->exited(), "a bad Configure is refused with an Error",

@@ -41,7 +41,9 @@ double coupling_error(const std::string& scene, const std::string& from, const s
   return std::hypot(e1, e2);
 }
 
-double order(double coarse, double fine, double ratio) { return std::log(coarse / fine) / std::log(ratio); }
+double order(double coarse, double fine, double ratio) {
+  return std::log(coarse / fine) / std::log(ratio);
+}
 
 // DEM/shell: the node moves linearly over the interval in the DEM and the shell applies the
 // mean force: both errors are O(h^2) per unit time, so second order in the interval h.
@@ -76,16 +78,20 @@ TEST(CouplingConvergence, LbmDemSequentialSecondOrderConcurrentFirstOrder) {
                                  "ls" + std::to_string(k), exact, "dem", "lbm"));
     std::string dir = fresh_dir("lc" + std::to_string(k));
     std::string base = dir + "/base.yaml";
-    scene_variant("two_masses_lbm_dem.yaml", base, {{"schedule: sequential", "schedule: concurrent"}, {"window_lbm_steps: 4", steps}});
+    scene_variant(
+        "two_masses_lbm_dem.yaml", base,
+        {{"schedule: sequential", "schedule: concurrent"}, {"window_lbm_steps: 4", steps}});
     auto out = dir + "/out";
     ASSERT_EQ(orchestrate(base, out), 0) << read_file(out + ".log");
     auto r = report(out);
-    auto [x1, x2] = exact.at(r["plan"]["windows"].get<double>() * r["plan"]["window_dt"].get<double>());
+    auto [x1, x2] =
+        exact.at(r["plan"]["windows"].get<double>() * r["plan"]["window_dt"].get<double>());
     con.push_back(std::hypot(r["final_figures"]["dem.position"].get<double>() - x1,
                              r["final_figures"]["lbm.position"].get<double>() - x2));
   }
   for (std::size_t i = 0; i < seq.size(); ++i)
-    std::printf("window %d ms: sequential error %.3e, concurrent error %.3e\n", 5 << i, seq[i], con[i]);
+    std::printf("window %d ms: sequential error %.3e, concurrent error %.3e\n", 5 << i, seq[i],
+                con[i]);
   for (std::size_t i = 0; i + 1 < seq.size(); ++i) {
     EXPECT_NEAR(order(seq[i + 1], seq[i], 2.0), 2.0, 0.3);
     EXPECT_NEAR(order(con[i + 1], con[i], 2.0), 1.0, 0.3);

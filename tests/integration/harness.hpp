@@ -16,7 +16,9 @@
 
 namespace dfb::testing {
 
-inline std::string bin(const std::string& program) { return std::string(DFB_BIN_DIR) + "/" + program; }
+inline std::string bin(const std::string& program) {
+  return std::string(DFB_BIN_DIR) + "/" + program;
+}
 inline std::string scene_path(const std::string& name) {
   return std::string(DFB_SCENES_DIR) + "/" + name;
 }
@@ -30,8 +32,8 @@ inline std::string read_file(const std::string& path) {
 
 // A fresh directory for one test's run.
 inline std::string fresh_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("dfb-test-" + name + "-" +
-                                                       std::to_string(::getpid()));
+  auto dir = std::filesystem::temp_directory_path() /
+             ("dfb-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -89,6 +91,8 @@ inline nlohmann::json report(const std::string& out) {
   return nlohmann::json::parse(read_file(out + "/report.json"));
 }
 
-inline bool alive(int pid) { return pid > 0 && ::kill(pid, 0) == 0; }
+inline bool alive(int pid) {
+  return pid > 0 && ::kill(pid, 0) == 0;
+}
 
 }  // namespace dfb::testing

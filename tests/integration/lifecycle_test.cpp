@@ -57,8 +57,7 @@ TEST(Lifecycle, ChildKilledBySigkillIsNamed) {
   EXPECT_EQ(orchestrate(with_fault("kill", "velocity: 0.0, kill_at_window: 7"), out), 1);
   auto r = report(out);
   EXPECT_FALSE(r["completed"].get<bool>());
-  EXPECT_THAT(r["status"].get<std::string>(),
-              HasSubstr("solver dem (coupled_mass, pid "));
+  EXPECT_THAT(r["status"].get<std::string>(), HasSubstr("solver dem (coupled_mass, pid "));
   EXPECT_THAT(r["status"].get<std::string>(), HasSubstr("killed by signal 9 (SIGKILL) while the "
                                                         "orchestrator waited for its Report for "
                                                         "window 7"));
@@ -95,15 +94,15 @@ TEST(Lifecycle, SolverErrorStopsTheRunWithItsReason) {
   EXPECT_THAT(r["status"].get<std::string>(),
               HasSubstr("solver dem reported an error at window 2: injected failure "
                         "(fail_at_window) [window]"));
-  for (const auto& s : r["solvers"]) EXPECT_EQ(s["exit"], s["role"] == "dem" ? "exited with status 1" : "exited with status 0");
+  for (const auto& s : r["solvers"])
+    EXPECT_EQ(s["exit"], s["role"] == "dem" ? "exited with status 1" : "exited with status 0");
 }
 
 TEST(Lifecycle, BadSceneIsRefusedBeforeAnythingStarts) {
   std::string dir = fresh_dir("bad");
   std::ofstream(dir + "/bad.yaml") << "run: {duration: 1}\ngrains: {densty: 1}\n";
-  EXPECT_EQ(run({bin("orchestrator"), "run", dir + "/bad.yaml", "--out", dir + "/out"},
-                dir + "/log"),
-            2);
+  EXPECT_EQ(
+      run({bin("orchestrator"), "run", dir + "/bad.yaml", "--out", dir + "/out"}, dir + "/log"), 2);
   EXPECT_THAT(read_file(dir + "/log"), HasSubstr("bad.yaml:2:10: grains.densty: unknown key; "
                                                  "did you mean 'density'?"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/dem.log"));
@@ -129,10 +128,11 @@ TEST(Lifecycle, MissingProgramIsNamed) {
 // logged; the run goes on and completes.
 TEST(Lifecycle, MalformedMessagesFromAnIntruderAreRefused) {
   std::string dir = fresh_dir("intruder");
-  std::string scene = scene_variant("lifecycle_dem_shell.yaml", dir + "/s.yaml",
-                                    {{"fault: none", "velocity: 0.0"}, {"duration: 0.5", "duration: 3.0"}});
-  auto proc = start({bin("orchestrator"), "run", scene, "--out", dir + "/out", "--quiet"},
-                    dir + "/log");
+  std::string scene =
+      scene_variant("lifecycle_dem_shell.yaml", dir + "/s.yaml",
+                    {{"fault: none", "velocity: 0.0"}, {"duration: 0.5", "duration: 3.0"}});
+  auto proc =
+      start({bin("orchestrator"), "run", scene, "--out", dir + "/out", "--quiet"}, dir + "/log");
   const std::string sock = dir + "/out/orchestrator.sock";
   for (int i = 0; i < 500 && !std::filesystem::exists(sock); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -154,15 +154,17 @@ TEST(Lifecycle, MalformedMessagesFromAnIntruderAreRefused) {
 // The orchestrator itself killed with SIGKILL: the kernel kills its children (PDEATHSIG).
 TEST(Lifecycle, NoChildOutlivesAKilledOrchestrator) {
   std::string dir = fresh_dir("orphans");
-  std::string scene = scene_variant("lifecycle_dem_shell.yaml", dir + "/s.yaml",
-                                    {{"fault: none", "velocity: 0.0"}, {"duration: 0.5", "duration: 100.0"}});
+  std::string scene =
+      scene_variant("lifecycle_dem_shell.yaml", dir + "/s.yaml",
+                    {{"fault: none", "velocity: 0.0"}, {"duration: 0.5", "duration: 100.0"}});
   auto proc = start({bin("orchestrator"), "run", scene, "--out", dir + "/out"}, dir + "/log");
   std::vector<int> pids;
   for (int i = 0; i < 500 && pids.size() < 2; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     pids.clear();
     std::string log = read_file(dir + "/log");
-    for (std::size_t at = log.find("(pid "); at != std::string::npos; at = log.find("(pid ", at + 1))
+    for (std::size_t at = log.find("(pid "); at != std::string::npos;
+         at = log.find("(pid ", at + 1))
       pids.push_back(std::stoi(log.substr(at + 5)));
   }
   ASSERT_EQ(pids.size(), 2u) << read_file(dir + "/log");
@@ -194,18 +196,19 @@ TEST(Lifecycle, StoppedSolverHitsTheDeadlineAndIsCleanedUp) {
   ::kill(dem, SIGSTOP);
   EXPECT_EQ(proc.wait(), 1);
   auto r = report(dir + "/out");
-  EXPECT_THAT(r["status"].get<std::string>(), HasSubstr("solver dem (pid " + std::to_string(dem) +
-                                                        ") did not send its Report"));
+  EXPECT_THAT(r["status"].get<std::string>(),
+              HasSubstr("solver dem (pid " + std::to_string(dem) + ") did not send its Report"));
   expect_no_solver_left(r);
 }
 
 // SIGTERM: orderly stop, report written, exit 128 + 15.
 TEST(Lifecycle, SigtermStopsTheRunInOrder) {
   std::string dir = fresh_dir("term");
-  std::string scene = scene_variant("lifecycle_dem_shell.yaml", dir + "/s.yaml",
-                                    {{"fault: none", "velocity: 0.0"}, {"duration: 0.5", "duration: 100.0"}});
-  auto proc = start({bin("orchestrator"), "run", scene, "--out", dir + "/out", "--quiet"},
-                    dir + "/log");
+  std::string scene =
+      scene_variant("lifecycle_dem_shell.yaml", dir + "/s.yaml",
+                    {{"fault: none", "velocity: 0.0"}, {"duration: 0.5", "duration: 100.0"}});
+  auto proc =
+      start({bin("orchestrator"), "run", scene, "--out", dir + "/out", "--quiet"}, dir + "/log");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::kill(proc.pid, SIGTERM);
   EXPECT_EQ(proc.wait(), 143);

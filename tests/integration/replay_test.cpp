@@ -61,7 +61,8 @@ TEST_F(Recorded, ReplayNamesTheFirstDifference) {
   }
   const std::string log = dir_ + "/diff.log";
   EXPECT_EQ(run({bin("coupled_mass"), "replay", altered}, log), 1);
-  EXPECT_THAT(read_file(log), HasSubstr("first difference at window 7 interval 1: figure position"));
+  EXPECT_THAT(read_file(log),
+              HasSubstr("first difference at window 7 interval 1: figure position"));
   EXPECT_THAT(read_file(log), HasSubstr("(tolerance 0)"));
   // A relative tolerance above the change (1e-9 on a position of order 0.1) accepts it.
   EXPECT_EQ(run({bin("coupled_mass"), "replay", altered, "--tolerance", "1e-6"}, log), 0);
@@ -73,7 +74,8 @@ TEST_F(Recorded, ReplaySubstitutePlaysTheShellBackInALiveRun) {
   std::string scene = scene_variant(
       "lifecycle_dem_shell.yaml", dir_ + "/replayed.yaml",
       {{"fault: none", "velocity: 0.0"},
-       {"    command: coupled_mass\n    options: {mass: 2.0, position: 1.2, velocity: 0.5, dt: 1.0e-4}",
+       {"    command: coupled_mass\n    options: {mass: 2.0, position: 1.2, velocity: 0.5, dt: "
+        "1.0e-4}",
         "    command: replay_solver\n    options: {trace: " + out_ + "/trace/shell.trace}"}});
   std::string out = dir_ + "/replayed";
   ASSERT_EQ(orchestrate(scene, out), 0) << read_file(out + ".log");

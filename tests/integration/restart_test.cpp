@@ -29,9 +29,9 @@ void straight_then_killed_and_resumed(const std::string& tag, const std::string&
       << read_file(straight + ".log");
 
   std::string killed = fresh_dir(tag + "-killed");
-  auto proc = start({bin("orchestrator"), "run", scene, "--out", killed, "--quiet",
-                     "--checkpoint-every", "500"},
-                    killed + ".log");
+  auto proc = start(
+      {bin("orchestrator"), "run", scene, "--out", killed, "--quiet", "--checkpoint-every", "500"},
+      killed + ".log");
   const std::string second = killed + "/checkpoints/w000000001000";
   for (int i = 0; i < 3000 && !fs::exists(second); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -59,10 +59,10 @@ TEST(Restart, DemShellRunKilledAndResumedIsBitIdentical) {
 // The concurrent schedule has loads in flight at a window boundary: they are in the checkpoint.
 TEST(Restart, ConcurrentLbmDemRunKilledAndResumedIsBitIdentical) {
   std::string dir = fresh_dir("lc");
-  straight_then_killed_and_resumed(
-      "lc", long_scene(dir, "two_masses_lbm_dem.yaml",
-                       {{"duration: 1.0", "duration: 16.0"},
-                        {"schedule: sequential", "schedule: concurrent"}}));
+  straight_then_killed_and_resumed("lc",
+                                   long_scene(dir, "two_masses_lbm_dem.yaml",
+                                              {{"duration: 1.0", "duration: 16.0"},
+                                               {"schedule: sequential", "schedule: concurrent"}}));
 }
 
 class Finished : public ::testing::Test {
@@ -77,7 +77,9 @@ class Finished : public ::testing::Test {
               0);
     straight_ = read_file(out_ + "/series.h5");
   }
-  int resume() { return run({bin("orchestrator"), "resume", out_, "--quiet"}, dir_ + "/resume.log"); }
+  int resume() {
+    return run({bin("orchestrator"), "resume", out_, "--quiet"}, dir_ + "/resume.log");
+  }
   std::string dir_, scene_, out_, straight_;
 };
 
@@ -123,15 +125,16 @@ TEST_F(Finished, ChangedSceneIsRefused) {
 TEST_F(Finished, FailedCheckpointWriteKeepsThePreviousOne) {
   std::string out = dir_ + "/full";
   ::setenv("DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW", "60", 1);
-  int code = run({bin("orchestrator"), "run", scene_, "--out", out, "--quiet",
-                  "--checkpoint-every", "50"},
-                 dir_ + "/full.log");
+  int code =
+      run({bin("orchestrator"), "run", scene_, "--out", out, "--quiet", "--checkpoint-every", "50"},
+          dir_ + "/full.log");
   ::unsetenv("DFB_TEST_FILE_SIZE_LIMIT_AT_WINDOW");
   EXPECT_EQ(code, 1);
   auto r = report(out);
   EXPECT_THAT(r["status"].get<std::string>(),
               HasSubstr("solver dem reported an error at window 100: "));
-  EXPECT_THAT(r["status"].get<std::string>(), HasSubstr("w000000000100.tmp/dem/coupled_mass.h5.tmp: cannot"));
+  EXPECT_THAT(r["status"].get<std::string>(),
+              HasSubstr("w000000000100.tmp/dem/coupled_mass.h5.tmp: cannot"));
   EXPECT_TRUE(fs::exists(out + "/checkpoints/w000000000050/manifest.json"));
   EXPECT_FALSE(fs::exists(out + "/checkpoints/w000000000100"));
   ASSERT_EQ(run({bin("orchestrator"), "resume", out, "--quiet"}, dir_ + "/full-resume.log"), 0)
@@ -144,9 +147,9 @@ TEST_F(Finished, FailedCheckpointWriteKeepsThePreviousOne) {
 TEST_F(Finished, SolverKilledMidRunThenResumed) {
   std::string out = dir_ + "/killed";
   ::setenv("DFB_TEST_KILL_AT_WINDOW", "120", 1);
-  int code = run({bin("orchestrator"), "run", scene_, "--out", out, "--quiet",
-                  "--checkpoint-every", "50"},
-                 dir_ + "/killed.log");
+  int code =
+      run({bin("orchestrator"), "run", scene_, "--out", out, "--quiet", "--checkpoint-every", "50"},
+          dir_ + "/killed.log");
   ::unsetenv("DFB_TEST_KILL_AT_WINDOW");
   EXPECT_EQ(code, 1);
   EXPECT_THAT(report(out)["status"].get<std::string>(), HasSubstr("killed by signal 9 (SIGKILL)"));

@@ -43,9 +43,9 @@ TEST(Security, TcpRunIsAuthenticatedAndCompletes) {
 
 TEST(Security, PeerWithoutTheRunsKeyIsRefusedAndLogged) {
   std::string dir = fresh_dir("tcp-intruder");
-  auto proc = start({bin("orchestrator"), "run", tcp_scene(dir, "4.0"), "--out", dir + "/out",
-                     "--quiet"},
-                    dir + "/log");
+  auto proc =
+      start({bin("orchestrator"), "run", tcp_scene(dir, "4.0"), "--out", dir + "/out", "--quiet"},
+            dir + "/log");
   std::string endpoint;
   for (int i = 0; i < 500 && endpoint.empty(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -52,8 +52,8 @@ TEST(Substitutes, StandaloneRunOfOneProgram) {
 }
 
 TEST(Substitutes, EveryProgramHasHelp) {
-  for (const char* p : {"orchestrator", "lbm_solver", "dem_solver", "shell_solver",
-                        "rigid_barrier", "prescribed_grains", "coupled_mass"}) {
+  for (const char* p : {"orchestrator", "lbm_solver", "dem_solver", "shell_solver", "rigid_barrier",
+                        "prescribed_grains", "coupled_mass"}) {
     std::string log = fresh_dir("help") + "/log";
     EXPECT_EQ(run({bin(p), "--help"}, log), 0) << p;
     EXPECT_THAT(read_file(log), HasSubstr("Usage:")) << p;
@@ -63,9 +63,10 @@ TEST(Substitutes, EveryProgramHasHelp) {
 // A role whose physics is not there refuses the scene and says what to use instead.
 TEST(Substitutes, SolverWithoutPhysicsRefusesClearly) {
   std::string dir = fresh_dir("refuse");
-  std::string scene = scene_variant("substitutes_single_contact.yaml", dir + "/s.yaml",
-                                    {{"shell: {command: rigid_barrier}", "shell: {command: shell_solver}"},
-                                     {"file: single_vertex.obj", "file: " + scene_path("single_vertex.obj")}});
+  std::string scene =
+      scene_variant("substitutes_single_contact.yaml", dir + "/s.yaml",
+                    {{"shell: {command: rigid_barrier}", "shell: {command: shell_solver}"},
+                     {"file: single_vertex.obj", "file: " + scene_path("single_vertex.obj")}});
   EXPECT_EQ(orchestrate(scene, dir + "/out"), 1);
   EXPECT_THAT(report(dir + "/out")["status"].get<std::string>(),
               HasSubstr("shell_solver cannot run this scene: the shell physics (issue #6) is not "
@@ -84,8 +85,8 @@ TEST(Scenes, EveryShippedSceneRuns) {
   for (const auto& entry : std::filesystem::directory_iterator(DFB_SHIPPED_SCENES_DIR)) {
     if (entry.path().extension() != ".yaml") continue;
     std::string out = fresh_dir("scene-" + entry.path().stem().string());
-    EXPECT_EQ(orchestrate(entry.path().string(), out), 0)
-        << entry.path() << "\n" << read_file(out + ".log");
+    EXPECT_EQ(orchestrate(entry.path().string(), out), 0) << entry.path() << "\n"
+                                                          << read_file(out + ".log");
   }
 }
 

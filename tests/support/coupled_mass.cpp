@@ -43,11 +43,15 @@ class CoupledMass : public participant::Solver {
     role_ = ctx.role;
     auto node = ctx.scene.root().section("solvers").section(role_);
     substitutes::Options o(node.opaque_yaml("options"), node.where("options"),
-                           {{"mass", "kg"}, {"position", "m, initial x"},
-                            {"velocity", "m/s, initial"}, {"stiffness", "N/m of the spring"},
+                           {{"mass", "kg"},
+                            {"position", "m, initial x"},
+                            {"velocity", "m/s, initial"},
+                            {"stiffness", "N/m of the spring"},
                             {"rest_length", "m, spring length at rest"},
-                            {"dt", "s, own stable step"}, {"fail_at_window", "send Error"},
-                            {"crash_at_window", "abort()"}, {"hang_at_window", "stop answering"},
+                            {"dt", "s, own stable step"},
+                            {"fail_at_window", "send Error"},
+                            {"crash_at_window", "abort()"},
+                            {"hang_at_window", "stop answering"},
                             {"exit_at_window", "exit(0) mid-run"},
                             {"kill_at_window", "raise SIGKILL"}});
     mass_ = o.required_number("mass");
@@ -218,6 +222,7 @@ class CoupledMass : public participant::Solver {
 int main(int argc, char** argv) {
   return dfb::participant::main(
       argc, argv,
-      {"coupled_mass", "dem", "test solver: one point mass of a spring-coupled pair (exact solution known)"},
+      {"coupled_mass", "dem",
+       "test solver: one point mass of a spring-coupled pair (exact solution known)"},
       [] { return std::make_unique<CoupledMass>(); });
 }
