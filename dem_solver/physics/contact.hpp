@@ -58,3 +58,5 @@ ContactResult evaluate_contact(const ContactLaw& law, const ContactGeometry& g,
 double hertz_elastic_energy(const ContactLaw& law, double r_eff, double overlap);
 
 }  // namespace dfb::dem
+
+#include "dem_solver/physics/contact_impl.hpp"  // IWYU pragma: export

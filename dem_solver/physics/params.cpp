@@ -56,8 +56,4 @@ ContactLaw make_contact_law(const ContactParams& p, std::string_view which) {
   return law;
 }
 
-double ContactLaw::kappa(double r_eff) const {
-  return hertz_factor * std::sqrt(r_eff);
-}
-
 }  // namespace dfb::dem

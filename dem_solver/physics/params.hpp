@@ -2,6 +2,7 @@
 // Contact-law parameters (plain struct) and the validated, precomputed law built from them.
 // Parameters are validated when a law is made (make_contact_law); per-contact state (friction
 // springs) lives elsewhere (World), never here.
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -35,7 +36,7 @@ struct ContactLaw {
   double mu = 0.0;            ///< tan(psi).
 
   /// kappa in F_n = kappa (xi^{3/2} + A sqrt(xi) dxi/dt) for an effective radius r_eff.
-  double kappa(double r_eff) const;
+  double kappa(double r_eff) const { return hertz_factor * std::sqrt(r_eff); }
 };
 
 /// Throws std::invalid_argument naming `which`, the parameter, its value and the allowed range.
