@@ -1,10 +1,12 @@
 # Default demo: 30 boulders (radius 0.1-0.25 m, as in the paper) slide down the 15 degree
-# half-pipe channel (W = 8 m) into the paper's reference barrier, a half disc spanning the
-# channel, and the force history on the barrier is recorded.
+# half-pipe channel (W = 8 m) into the paper's reference barrier: a flexible half disc spanning
+# the channel (Loop-subdivision Kirchhoff-Love shell with the paper's equivalent-net material,
+# E_s = 0.26 GPa, h_s = 0.01 m, pinned along the arc, top rim 10x stiffer), whose control nodes,
+# 0.3 m apart, are the contact points of the net. The force history on the barrier, its
+# deflection and its support reactions are recorded.
 #
-# The grains are the real DEM (dem_solver). The barrier is, until shell_solver lands (issue #6),
-# the rigid_barrier substitute: its contact points (the net's nodes, 0.3 m apart) stay fixed and
-# report the loads they receive. There is no fluid yet (lbm_solver, issue #4): a dry run.
+# There is no fluid yet (lbm_solver, issue #4): a dry run. Swap the barrier for the rigid
+# substitute with solvers.shell.command: rigid_barrier.
 run:
   name: demo
   duration: 0.3
@@ -29,6 +31,6 @@ barrier:
   mesh: {type: half_disc, center: [0, 0, 0], radius: 4.0, spacing: 0.3}
 solvers:
   shell:
-    command: rigid_barrier
+    command: shell_solver
 coupling:
   dem_steps_per_exchange: 20

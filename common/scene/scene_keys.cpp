@@ -197,6 +197,12 @@ void declare_barrier(Builder& b) {
   b.num("barrier.material.poisson_ratio", "", "0.3", Range{-1, 0.5, true, true}, "nu_s.");
   b.num("barrier.material.thickness", "m", "0.01", kPositive, "Shell thickness h_s.");
   b.num("barrier.material.density", "kg/m^3", "7850", kPositive, "Shell mass density.");
+  b.num("barrier.stiffening_factor", "", "10", Range{0, 1e6, true, false},
+        "Young's modulus factor of the top rim's elements (the paper: 10).");
+  b.num("barrier.stiffened_height", "m", "0.3", kNonNegative,
+        "Height below the free top edge whose elements are stiffened; 0: none.");
+  b.num("barrier.mass_damping", "1/s", "0", kNonNegative,
+        "Rayleigh mass-proportional damping alpha of the shell (force alpha M v).");
 }
 
 void declare_solvers(Builder& b) {

@@ -19,7 +19,10 @@ add_test(NAME conformance.prescribed_grains
 add_test(NAME conformance.dem_solver
          COMMAND conformance ${bin}/dem_solver --role dem
                  --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml --windows 20)
-foreach(role lbm shell)
+add_test(NAME conformance.shell_solver
+         COMMAND conformance ${bin}/shell_solver --role shell
+                 --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml --windows 20)
+foreach(role lbm)
   add_test(NAME conformance.${role}_solver
            COMMAND conformance ${bin}/${role}_solver --role ${role} --expect-refusal
                    --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml)

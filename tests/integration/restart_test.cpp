@@ -158,6 +158,35 @@ TEST_F(Finished, SolverKilledMidRunThenResumed) {
   EXPECT_EQ(read_file(out + "/series.h5"), straight_);
 }
 
+// The real solvers (DEM grains against the flexible shell barrier, contact springs active at
+// the checkpoint): resuming from a checkpoint taken mid-impact recomputes the rest of the run
+// identically, byte for byte.
+TEST(Restart, DemAndShellResumeBitIdentical) {
+  std::string dir = fresh_dir("demshell");
+  std::string scene = dir + "/demo.yaml";
+  {
+    std::string text = read_file(std::string(DFB_SHIPPED_SCENES_DIR) + "/demo.yaml");
+    text.replace(text.find("duration: 0.3"), 13, "duration: 0.1");
+    std::ofstream(scene) << text;
+  }
+  const std::string out = dir + "/out";
+  ASSERT_EQ(run({bin("orchestrator"), "run", scene, "--out", out, "--quiet", "--checkpoint-every",
+                 "300"},
+                dir + "/run.log"),
+            0)
+      << read_file(dir + "/run.log");
+  const std::string straight = read_file(out + "/series.h5");
+  ASSERT_GT(report(out)["final_figures"]["shell.max_displacement"].get<double>(), 0.01)
+      << "no impact before the end: the test would prove nothing";
+  // Keep only the checkpoint of window 900 (mid-impact) and resume from it.
+  for (const auto& e : fs::directory_iterator(out + "/checkpoints"))
+    if (e.path().filename() != "w000000000900") fs::remove_all(e.path());
+  ASSERT_EQ(run({bin("orchestrator"), "resume", out, "--quiet"}, dir + "/resume.log"), 0)
+      << read_file(dir + "/resume.log");
+  EXPECT_EQ(report(out)["resumed_from_window"].get<int>(), 900);
+  EXPECT_EQ(read_file(out + "/series.h5"), straight);
+}
+
 TEST(Restart, RunWithoutCheckpointsCannotResume) {
   std::string out = fresh_dir("nockpt");
   ASSERT_EQ(orchestrate(scene_path("lifecycle_grains_only.yaml"), out), 0);

@@ -63,15 +63,27 @@ TEST(Substitutes, EveryProgramHasHelp) {
 // A role whose physics is not there refuses the scene and says what to use instead.
 TEST(Substitutes, SolverWithoutPhysicsRefusesClearly) {
   std::string dir = fresh_dir("refuse");
+  std::string scene = scene_variant(
+      "two_masses_lbm_dem.yaml", dir + "/s.yaml",
+      {{"  lbm:\n    command: coupled_mass\n    options: {mass: 2.0, position: 1.2, velocity: 0.5, "
+        "stiffness: 40.0, rest_length: 1.0, dt: 1.0e-3}",
+        "  lbm:\n    command: lbm_solver"}});
+  EXPECT_EQ(orchestrate(scene, dir + "/out"), 1);
+  EXPECT_THAT(report(dir + "/out")["status"].get<std::string>(),
+              HasSubstr("lbm_solver cannot run this scene: the LBM physics (issue #4) is not "
+                        "implemented in this build yet."));
+}
+
+// The shell solver builds only the half-disc barrier so far, and says so for other meshes.
+TEST(Substitutes, ShellSolverRefusesAnObjBarrierByName) {
+  std::string dir = fresh_dir("shell-obj");
   std::string scene =
       scene_variant("substitutes_single_contact.yaml", dir + "/s.yaml",
                     {{"shell: {command: rigid_barrier}", "shell: {command: shell_solver}"},
                      {"file: single_vertex.obj", "file: " + scene_path("single_vertex.obj")}});
   EXPECT_EQ(orchestrate(scene, dir + "/out"), 1);
   EXPECT_THAT(report(dir + "/out")["status"].get<std::string>(),
-              HasSubstr("shell_solver cannot run this scene: the shell physics (issue #6) is not "
-                        "implemented in this build yet. To run the scene now, set "
-                        "solvers.shell.command to rigid_barrier"));
+              HasSubstr("barrier.mesh.type: shell_solver supports only the half_disc barrier"));
 }
 
 TEST(Scenes, CheckListsTheSolversAScenesNeeds) {
