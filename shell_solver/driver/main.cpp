@@ -1,5 +1,6 @@
 // shell_solver: Loop-subdivision Kirchhoff-Love thin shell (role shell).
 #include "common/participant/main.hpp"
+
 #include "common/participant/solver.hpp"
 #include "shell_solver/driver/shell_adapter.hpp"
 

@@ -26,7 +26,8 @@ namespace {
 Mesh scene_mesh(const scene::Node& barrier, Vec3& arc_centre) {
   auto m = barrier.section("mesh");
   if (m.string("type") != "half_disc")
-    throw SceneError(m.where("type") + ": shell_solver supports only the half_disc barrier so "
+    throw SceneError(m.where("type") +
+                     ": shell_solver supports only the half_disc barrier so "
                      "far (its supports are the arc); use rigid_barrier for OBJ meshes");
   const double r = m.number("radius");
   const auto c = m.vec3("center");
@@ -57,8 +58,9 @@ class ShellSolver : public participant::Solver {
       model_->pin_nodes(nodes_on_arc(model_->mesh(), arc, {1, 0, 0}, r, tol));
       const double h = barrier.number("stiffened_height");
       if (h > 0) {
-        const auto rim = nodes_in_box(model_->mesh(), {arc[0] - tol, arc[1] - r - tol, arc[2] - h - tol},
-                                      {arc[0] + tol, arc[1] + r + tol, arc[2] + tol});
+        const auto rim =
+            nodes_in_box(model_->mesh(), {arc[0] - tol, arc[1] - r - tol, arc[2] - h - tol},
+                         {arc[0] + tol, arc[1] + r + tol, arc[2] + tol});
         model_->set_stiffness_factor(triangles_with_all_nodes_in(model_->mesh(), rim),
                                      barrier.number("stiffening_factor"));
       }
@@ -194,6 +196,8 @@ class ShellSolver : public participant::Solver {
 
 }  // namespace
 
-std::unique_ptr<participant::Solver> make_shell_solver() { return std::make_unique<ShellSolver>(); }
+std::unique_ptr<participant::Solver> make_shell_solver() {
+  return std::make_unique<ShellSolver>();
+}
 
 }  // namespace dfb::shell

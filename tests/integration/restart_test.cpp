@@ -170,10 +170,10 @@ TEST(Restart, DemAndShellResumeBitIdentical) {
     std::ofstream(scene) << text;
   }
   const std::string out = dir + "/out";
-  ASSERT_EQ(run({bin("orchestrator"), "run", scene, "--out", out, "--quiet", "--checkpoint-every",
-                 "300"},
-                dir + "/run.log"),
-            0)
+  ASSERT_EQ(
+      run({bin("orchestrator"), "run", scene, "--out", out, "--quiet", "--checkpoint-every", "300"},
+          dir + "/run.log"),
+      0)
       << read_file(dir + "/run.log");
   const std::string straight = read_file(out + "/series.h5");
   ASSERT_GT(report(out)["final_figures"]["shell.max_displacement"].get<double>(), 0.01)
