@@ -103,6 +103,9 @@ class Run {
             ? static_cast<std::uint64_t>(options_.checkpoint_every)
             : static_cast<std::uint64_t>(root.section("run").integer("checkpoint_every"));
     checkpoint_keep_ = static_cast<std::size_t>(root.section("run").integer("checkpoint_keep"));
+    checkpoint_wall_ = options_.checkpoint_wall >= 0
+                           ? options_.checkpoint_wall
+                           : root.section("run").number("checkpoint_wall_interval");
     int code = 0;
     try {
       if (options_.resume_dir.empty()) {
@@ -268,6 +271,7 @@ class Run {
     std::uint64_t next_output = 1;
     while (output_interval > 0 && next_output * output_interval <= plan_.time(first) * (1 + 1e-12))
       ++next_output;
+    auto last_checkpoint = Clock::now();
     for (std::uint64_t w = first; w < plan_.windows; ++w) {
       peers_->current_window = w;
       const double t_end = plan_.time(w + 1);
@@ -279,8 +283,15 @@ class Run {
       wl.advance_window(w, fields, series_);
       report_.windows_done = w + 1;
       progress.update(w + 1, t_end);
-      if (checkpoint_every_ > 0 && (w + 1) % checkpoint_every_ == 0 && w + 1 < plan_.windows)
+      // Checkpoints never change the state, so taking them by wall time keeps runs deterministic.
+      const bool by_windows = checkpoint_every_ > 0 && (w + 1) % checkpoint_every_ == 0;
+      const bool by_wall =
+          checkpoint_wall_ > 0 &&
+          std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= checkpoint_wall_;
+      if ((by_windows || by_wall) && w + 1 < plan_.windows) {
         take_checkpoint(w + 1, wl);
+        last_checkpoint = Clock::now();
+      }
     }
     progress.finish(plan_.windows, plan_.end_time());
     report_.loop_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -445,6 +456,7 @@ class Run {
   std::optional<Clock::time_point> loop_started_;
   std::uint64_t checkpoint_every_ = 0;
   std::size_t checkpoint_keep_ = 2;
+  double checkpoint_wall_ = 0;
   bool resume_ = false;
   std::string resume_folder_;
   Manifest resume_manifest_;

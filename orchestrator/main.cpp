@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "No progress line and no report on stderr");
   run->add_flag("--record", opts.record,
                 "Record every message to and from each solver in RUN_DIR/trace/<role>.trace");
+  run->add_option(
+      "--checkpoint-wall", opts.checkpoint_wall,
+      "Seconds of wall time between checkpoints (overrides run.checkpoint_wall_interval)");
   run->add_option("--checkpoint-every", opts.checkpoint_every,
                   "Windows between checkpoints (overrides run.checkpoint_every)");
 

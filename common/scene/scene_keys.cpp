@@ -74,6 +74,9 @@ void declare_run(Builder& b) {
   b.integer("run.checkpoint_every", "0", kNonNegative,
             "Windows between coordinated checkpoints (RUN_DIR/checkpoints); 0: none. "
             "`orchestrator run --checkpoint-every N` overrides it.");
+  b.num("run.checkpoint_wall_interval", "s", "0", kNonNegative,
+        "Wall-clock time between checkpoints (also, or instead of, run.checkpoint_every); "
+        "0: none. `orchestrator run --checkpoint-wall S` overrides it.");
   b.integer("run.checkpoint_keep", "2", Range{1, 1e6},
             "How many of the newest complete checkpoints are kept.");
   b.section("gravity", "Gravity; the channel's slope tilts the gravity vector.");

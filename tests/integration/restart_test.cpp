@@ -187,6 +187,22 @@ TEST(Restart, DemAndShellResumeBitIdentical) {
   EXPECT_EQ(read_file(out + "/series.h5"), straight);
 }
 
+// Checkpoints by wall time (here: after every window that took any time) resume identically.
+TEST_F(Finished, CheckpointsByWallTimeResumeIdentically) {
+  std::string out = dir_ + "/wall";
+  ASSERT_EQ(run({bin("orchestrator"), "run", scene_, "--out", out, "--quiet", "--checkpoint-wall",
+                 "1e-9"},
+                dir_ + "/wall.log"),
+            0);
+  auto folders =
+      std::distance(fs::directory_iterator(out + "/checkpoints"), fs::directory_iterator{});
+  EXPECT_EQ(folders, 2);                                // run.checkpoint_keep
+  EXPECT_EQ(read_file(out + "/series.h5"), straight_);  // checkpoints do not change the run
+  ASSERT_EQ(run({bin("orchestrator"), "resume", out, "--quiet"}, dir_ + "/wall-resume.log"), 0);
+  EXPECT_EQ(report(out)["resumed_from_window"].get<int>(), 199);
+  EXPECT_EQ(read_file(out + "/series.h5"), straight_);
+}
+
 TEST(Restart, RunWithoutCheckpointsCannotResume) {
   std::string out = fresh_dir("nockpt");
   ASSERT_EQ(orchestrate(scene_path("lifecycle_grains_only.yaml"), out), 0);
