@@ -36,11 +36,7 @@ class PrescribedGrains : public participant::Solver {
                       "ballistic",
                       opts.where("options"), traj));
     auto grains = root.section("grains");
-    auto gravity = root.section("gravity");
-    if (traj == "ballistic") {
-      const double g = gravity.number("magnitude"), a = gravity.number("slope_deg") * M_PI / 180;
-      g_ = {g * std::sin(a), 0, -g * std::cos(a)};
-    }
+    if (traj == "ballistic") g_ = scene::gravity_vector(root);
     const double density = grains.number("density");
     const auto list = grains.list("list");
     if (list.empty())

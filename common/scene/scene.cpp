@@ -52,6 +52,12 @@ Scene Scene::from_text(const std::string& text, const std::string& file) {
   return Scene(std::move(data));
 }
 
+std::array<double, 3> gravity_vector(const Node& root) {
+  const Node g = root.section("gravity");
+  const double a = g.number("slope_deg") * M_PI / 180, m = g.number("magnitude");
+  return {m * std::sin(a), 0.0, -m * std::cos(a)};
+}
+
 Node Scene::root() const {
   return Node(data_, std::make_shared<const YAML::Node>(data_->root), "", "");
 }

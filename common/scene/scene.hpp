@@ -49,6 +49,10 @@ class Node {
   std::string schema_path_;                 // "fluid.regions[]"
 };
 
+// The gravity vector of a scene, in the channel frame (x downhill): g (sin a, 0, -cos a) from
+// gravity.magnitude and gravity.slope_deg. The one place that rule is written.
+std::array<double, 3> gravity_vector(const Node& root);
+
 class Scene {
  public:
   // Parse and validate; throws SceneError listing every problem found.

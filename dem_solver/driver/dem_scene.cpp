@@ -36,11 +36,10 @@ double damping_for(const ContactParams& p, double e, double r_eff, double m_eff,
 }  // namespace
 
 SceneWorld build_world(const scene::Node& root, std::mt19937_64& rng) {
-  auto g = root.section("gravity");
   auto grains = root.section("grains");
-  const double slope = g.number("slope_deg") * M_PI / 180, gm = g.number("magnitude");
   WorldConfig cfg;
-  cfg.gravity = {gm * std::sin(slope), 0.0, -gm * std::cos(slope)};
+  const auto g = scene::gravity_vector(root);
+  cfg.gravity = {g[0], g[1], g[2]};
   cfg.integrator =
       grains.string("integrator") == "verlet" ? Integrator::kVelocityVerlet : Integrator::kGear5;
   SceneWorld sw{World(cfg), grains.number("impact_speed"), grains.number("time_step_safety"),

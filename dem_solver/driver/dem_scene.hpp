@@ -17,7 +17,6 @@ struct SceneWorld {
   double impact_speed = 0, time_step_safety = 0, max_overlap_ratio = 0;
 };
 
-// `with_nodes`: the barrier is coupled (grain-node contacts take part in the time step).
 SceneWorld build_world(const scene::Node& root, std::mt19937_64& rng);
 
 }  // namespace dfb::dem

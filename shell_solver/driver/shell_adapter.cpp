@@ -64,9 +64,7 @@ class ShellSolver : public participant::Solver {
         model_->set_stiffness_factor(triangles_with_all_nodes_in(model_->mesh(), rim),
                                      barrier.number("stiffening_factor"));
       }
-      auto g = root.section("gravity");
-      const double a = g.number("slope_deg") * M_PI / 180, gm = g.number("magnitude");
-      model_->set_gravity({gm * std::sin(a), 0.0, -gm * std::cos(a)});
+      model_->set_gravity(scene::gravity_vector(root));
       mass_damping_ = barrier.number("mass_damping");
     } catch (const std::invalid_argument& e) {
       throw SceneError(fmt::format("{}: {}", barrier.where(), e.what()));

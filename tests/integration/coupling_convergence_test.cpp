@@ -63,7 +63,10 @@ TEST(CouplingConvergence, DemShellExchangeIsSecondOrder) {
     // 0.12). A first-order scheme (p ~ 1) fails this.
     EXPECT_NEAR(p, 2.0, 0.3) << "h ratio 2, errors " << err[i] << " -> " << err[i + 1];
   }
-  EXPECT_LT(err[0], 1e-2);
+  // Absolute size at the finest interval (omega h = 0.019): a second-order scheme's error is
+  // at most about (omega h)^2 x amplitude (0.2 m) = 7.5e-5 m (measured: 7e-6 m); a first-order
+  // one would be about omega h x amplitude = 4e-3 m. So 1e-4 m separates the two.
+  EXPECT_LT(err[0], 1e-4);
 }
 
 // LBM/DEM, sequential: the LBM sees the grain at the window start moved linearly, the DEM
