@@ -25,6 +25,10 @@ if(DFB_LBM_NATIVE AND NOT DFB_SANITIZE)
   target_compile_options(dfb_lbm_physics PRIVATE -march=native)
 endif()
 
-# The program: protocol participant and standalone runner (the physics is not wired in yet).
+# The driver (scene -> model, the participant adapter, field output) and the program: protocol
+# participant and standalone runner.
+add_library(dfb_lbm_driver STATIC driver/lbm_adapter.cpp driver/lbm_scene.cpp)
+target_link_libraries(dfb_lbm_driver PUBLIC dfb_lbm_physics dfb_participant dfb_scene dfb_io
+                                     PRIVATE dfb_warnings)
 add_executable(lbm_solver driver/main.cpp)
-target_link_libraries(lbm_solver PRIVATE dfb_participant dfb_warnings)
+target_link_libraries(lbm_solver PRIVATE dfb_lbm_driver dfb_warnings)

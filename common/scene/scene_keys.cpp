@@ -91,6 +91,30 @@ void declare_fluid(Builder& b) {
             "no lbm_solver is launched and no grain-fluid coupling happens.");
   b.num("fluid.density", "kg/m^3", "1500", kPositive, "Mass density of the fluid.");
   b.num("fluid.lattice_spacing", "m", std::nullopt, kPositive, "Lattice spacing dx.");
+  b.vec3("fluid.domain_min", "m", std::nullopt,
+         "Lower corner of the lattice box; cells outside every wall and region are gas.");
+  b.vec3("fluid.domain_max", "m", std::nullopt,
+         "Upper corner of the lattice box (rounded up to whole cells).");
+  b.boolean("fluid.periodic_x", "false",
+            "Periodic in x (else the box faces are resting no-slip walls); likewise y, z.");
+  b.boolean("fluid.periodic_y", "false", "Periodic in y.");
+  b.boolean("fluid.periodic_z", "false", "Periodic in z.");
+  b.choice("fluid.collision", "trt", {"bgk", "trt"},
+           "Collision operator: BGK, or two-relaxation-time (more stable near tau = 1/2, walls "
+           "exactly half-way for the magic parameter 3/16).");
+  b.num("fluid.tau_max", "", "5", Range{0.51, 1000, true, false},
+        "Upper bound on the local relaxation time; the apparent viscosity is clamped there and "
+        "the clamps are counted.");
+  b.num("fluid.reservoir_volume", "m^3", "0", kNonNegative,
+        "Fill this volume into fluid.regions, lowest cells first along gravity (a reservoir); "
+        "0 fills the regions entirely.");
+  b.boolean("fluid.hydrostatic", "true",
+            "Start with the hydrostatic density profile (a still liquid starts at rest).");
+  b.list("fluid.outflow",
+         "Boxes whose cells are open outflow boundaries: fluid entering them leaves the run "
+         "and is counted (series lbm/outflow_mass).");
+  b.vec3("fluid.outflow[].min", "m", std::nullopt, "Lower corner.");
+  b.vec3("fluid.outflow[].max", "m", std::nullopt, "Upper corner.");
   b.num("fluid.max_speed", "m/s", "10", kPositive,
         "Largest flow speed expected; with fluid.mach_max it sets the LBM time step.");
   b.num("fluid.mach_max", "", "0.1", Range{0, 0.3, true, false},
@@ -166,7 +190,9 @@ void declare_grains(Builder& b) {
 }
 
 void declare_walls(Builder& b) {
-  b.list("walls", "Rigid walls of the channel, for the grains (and the fluid).");
+  b.list("walls",
+         "Rigid walls of the channel: contact surfaces for the grains and, voxelized on the "
+         "lattice, no-slip walls for the fluid.");
   b.choice("walls[].type", std::nullopt, {"plane", "box", "cylinder"}, "Kind of wall.");
   b.vec3("walls[].point", "m", "[0, 0, 0]", "A point of the plane, or of the cylinder's axis.");
   b.vec3("walls[].normal", "", "[0, 0, 1]", "Plane normal, pointing to the side grains live on.");

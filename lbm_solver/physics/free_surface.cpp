@@ -1,5 +1,7 @@
 #include "lbm_solver/physics/free_surface.hpp"
 
+#include <algorithm>
+
 namespace dfb::lbm {
 namespace {
 
@@ -19,6 +21,84 @@ template <class Fn>
 void neighbours(const Grid& g, std::size_t idx, Fn&& fn) {
   const Xyz c = coords(g, idx);
   for_each_neighbour(g, c.x, c.y, c.z, [&](int, std::size_t nb) { fn(nb); });
+}
+
+// A droplet: a cluster of at most kDropletCells interface cells, none with a liquid neighbour,
+// left behind by a breaking surface. Such a cluster exchanges almost no mass by streaming and
+// gravity accelerates it without bound. Its mass goes to the nearest other interface cell within
+// two cells of it (squared distance, then index order: deterministic) and its cells become gas;
+// mass is conserved exactly. Without such a cell it stays, brought to rest (equilibrium at its
+// density, zero velocity). Larger interface-only clusters (thin films) are left alone.
+constexpr int kDropletCells = 8;
+
+void merge_droplets(State& s, std::vector<double>& other, std::vector<double>& rho,
+                    const LatticeModel& m, std::vector<std::uint8_t>& seen, ConversionCounts& cnt) {
+  const Grid& g = s.grid;
+  const std::size_t n = g.cells();
+  seen.assign(n, 0);
+  auto liquid_next = [&](std::size_t i) {
+    bool any = false;
+    neighbours(g, i, [&](std::size_t nb) { any = any || s.flag[nb] == Cell::kLiquid; });
+    return any;
+  };
+  std::vector<std::size_t> cluster;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.flag[i] != Cell::kInterface || seen[i] || liquid_next(i)) continue;
+    cluster.assign(1, i);
+    seen[i] = 1;
+    bool droplet = true;
+    for (std::size_t k = 0; k < cluster.size() && droplet; ++k) {
+      neighbours(g, cluster[k], [&](std::size_t nb) {
+        if (!droplet || s.flag[nb] != Cell::kInterface || seen[nb]) return;
+        seen[nb] = 1;
+        if (liquid_next(nb) || cluster.size() == kDropletCells) droplet = false;
+        cluster.push_back(nb);
+      });
+    }
+    if (!droplet) continue;
+    std::size_t best = n;
+    int best_d2 = 1 << 30;
+    for (std::size_t c : cluster) {
+      const Xyz x = coords(g, c);
+      const int dims[3] = {g.nx, g.ny, g.nz};
+      for (int dz = -2; dz <= 2; ++dz)
+        for (int dy = -2; dy <= 2; ++dy)
+          for (int dx = -2; dx <= 2; ++dx) {
+            int p[3] = {x.x + dx, x.y + dy, x.z + dz};
+            bool ok = true;
+            for (int a = 0; a < 3; ++a) {
+              if (p[a] >= 0 && p[a] < dims[a]) continue;
+              if (!g.periodic[a]) ok = false;
+              p[a] = (p[a] + dims[a]) % dims[a];
+            }
+            if (!ok) continue;
+            const std::size_t j = g.index(p[0], p[1], p[2]);
+            if (s.flag[j] != Cell::kInterface) continue;
+            if (std::find(cluster.begin(), cluster.end(), j) != cluster.end()) continue;
+            const int d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 < best_d2 || (d2 == best_d2 && j < best)) {
+              best = j;
+              best_d2 = d2;
+            }
+          }
+    }
+    for (std::size_t c : cluster) {
+      if (best < n) {
+        s.mass[best] += s.mass[c];
+        s.flag[c] = Cell::kGas;
+        s.mass[c] = 0.0;
+        s.fill[c] = 0.0;
+        for (int q = 0; q < kQ; ++q) s.f[q * n + c] = other[q * n + c] = 0.0;
+        ++cnt.droplet_cells_merged;
+      } else {
+        const double u[3] = {-0.5 * m.g[0], -0.5 * m.g[1], -0.5 * m.g[2]};  // post-collision
+        double feq[kQ];
+        equilibrium(rho[c], u, feq);
+        for (int q = 0; q < kQ; ++q) s.f[q * n + c] = feq[q];
+        ++cnt.droplet_cells_stopped;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -124,6 +204,7 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
     for (int q = 0; q < kQ; ++q) s.f[q * n + i] = other[q * n + i] = 0.0;
     ++cnt.to_gas;
   }
+  merge_droplets(s, other, rho, m, mark, cnt);
   for (std::size_t i = 0; i < n; ++i) {
     if (s.flag[i] == Cell::kInterface) s.fill[i] = s.mass[i] / rho[i];
   }

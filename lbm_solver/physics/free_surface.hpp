@@ -9,7 +9,10 @@
 // The excess mass (m - rho for new liquid, m for new gas) is shared equally among the
 // neighbouring interface cells that do not convert. Without such a neighbour a new liquid cell
 // keeps its excess in its own distributions (f += w excess), and a new gas cell is not converted
-// (an isolated cell keeps its mass). Mass is therefore conserved to round-off.
+// (an isolated cell keeps its mass). Mass is therefore conserved to round-off. Finally a
+// droplet (at most 8 interface cells, none next to a liquid cell) gives its mass to the
+// nearest other interface cell within two cells and becomes gas, or, with none there, is
+// brought to rest.
 //
 // Pre:  s.f holds the post-sweep distributions, other the previous buffer, rho the densities
 //       the sweep computed for every liquid and interface cell.
@@ -25,7 +28,8 @@
 namespace dfb::lbm {
 
 struct ConversionCounts {
-  std::int64_t to_liquid = 0, to_gas = 0, new_interface = 0, isolated_kept = 0;
+  std::int64_t to_liquid = 0, to_gas = 0, new_interface = 0, isolated_kept = 0,
+               droplet_cells_merged = 0, droplet_cells_stopped = 0;
 };
 
 ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector<double>& rho,

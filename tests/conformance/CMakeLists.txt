@@ -22,11 +22,9 @@ add_test(NAME conformance.dem_solver
 add_test(NAME conformance.shell_solver
          COMMAND conformance ${bin}/shell_solver --role shell
                  --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml --windows 20)
-foreach(role lbm)
-  add_test(NAME conformance.${role}_solver
-           COMMAND conformance ${bin}/${role}_solver --role ${role} --expect-refusal
-                   --scene ${PROJECT_SOURCE_DIR}/scenes/demo.yaml)
-endforeach()
+add_test(NAME conformance.lbm_solver
+         COMMAND conformance ${bin}/lbm_solver --role lbm
+                 --scene ${PROJECT_SOURCE_DIR}/scenes/dam_break.yaml --windows 20)
 set_tests_properties(conformance.coupled_mass conformance.rigid_barrier
                      conformance.prescribed_grains conformance.lbm_solver conformance.dem_solver
                      conformance.shell_solver PROPERTIES LABELS conformance TIMEOUT 120)

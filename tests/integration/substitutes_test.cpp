@@ -60,8 +60,9 @@ TEST(Substitutes, EveryProgramHasHelp) {
   }
 }
 
-// A role whose physics is not there refuses the scene and says what to use instead.
-TEST(Substitutes, SolverWithoutPhysicsRefusesClearly) {
+// A real solver given a scene it cannot run (here: a fluid section without any fluid) refuses
+// it, and the run's status names the file, the key and what is wrong.
+TEST(Substitutes, SolverRefusesASceneItCannotRunClearly) {
   std::string dir = fresh_dir("refuse");
   std::string scene = scene_variant(
       "two_masses_lbm_dem.yaml", dir + "/s.yaml",
@@ -70,8 +71,7 @@ TEST(Substitutes, SolverWithoutPhysicsRefusesClearly) {
         "  lbm:\n    command: lbm_solver"}});
   EXPECT_EQ(orchestrate(scene, dir + "/out"), 1);
   EXPECT_THAT(report(dir + "/out")["status"].get<std::string>(),
-              HasSubstr("lbm_solver cannot run this scene: the LBM physics (issue #4) is not "
-                        "implemented in this build yet."));
+              HasSubstr("s.yaml:7:3: fluid.regions: no fluid region given; list at least one"));
 }
 
 // The shell solver builds only the half-disc barrier so far, and says so for other meshes.

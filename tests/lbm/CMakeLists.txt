@@ -6,3 +6,4 @@ dfb_add_gtest(lbm_verification_tests SOURCES test_poiseuille.cpp test_bingham.cp
               test_boundaries.cpp test_reference_scene.cpp
               test_settling.cpp
               LIBS dfb_lbm_physics LABELS verification TIMEOUT 300)
+dfb_add_gtest(lbm_driver_tests SOURCES test_driver.cpp LIBS dfb_lbm_driver LABELS unit TIMEOUT 120)

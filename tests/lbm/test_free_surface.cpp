@@ -103,3 +103,36 @@ TEST(lbm_FreeSurface, DamBreakThroughOutflowCountsTheMassThatLeaves) {
   EXPECT_NEAR(m1 + out, m0, 1e-10 * m0);
   EXPECT_FALSE(s.check().has_value());
 }
+
+// Droplets left in the air by a breaking surface: one next to the pool gives its mass to the
+// pool's surface (mass conserved to round-off), one far from everything is held at rest. Without
+// this handling such a cell exchanges no mass, and gravity accelerates it by g every step (after
+// 2000 steps it would move at 2000 g, and the lattice-speed check would stop the run).
+TEST(lbm_FreeSurface, DropletsMergeIntoTheSurfaceOrStayAtRest) {
+  const double g = 1e-4;
+  const ModelSpec spec = lattice_spec(0.8, {0, 0, -g});
+  const LatticeModel m = make_lattice_model(spec);
+  State st(make_grid(16, 4, 20, false, true, false));
+  fill_region(st, below_plane_region({0, 0, 4.0}, {0, 0, 1}));  // pool: cells z = 0..3
+  // A droplet one layer above the pool's interface layer, and one high up, each one cell.
+  fill_reservoir(st, box_region({4, 1, 5}, {5, 2, 6}), {0, 0, -1}, 0.3);
+  fill_reservoir(st, box_region({10, 1, 16}, {11, 2, 17}), {0, 0, -1}, 0.4);
+  finalize_fluid(st, m, true);
+  const Grid& gr = st.grid;
+  const std::size_t near = gr.index(4, 1, 5), far = gr.index(10, 1, 16);
+  ASSERT_EQ(st.flag[near], Cell::kInterface);
+  ASSERT_EQ(st.flag[far], Cell::kInterface);
+  Solver s(st, spec);
+  const double m0 = lattice_mass(s.state());
+  s.advance(1);
+  EXPECT_EQ(s.state().flag[near], Cell::kGas) << "the droplet next to the pool was not merged";
+  s.advance(1999);
+  ASSERT_EQ(s.state().flag[far], Cell::kInterface);
+  const Vec3 u = velocity(s.state(), m, far);
+  const double speed = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+  // Held at rest after every step, it can only have gained one step of gravity.
+  EXPECT_LT(speed, 2 * g);
+  EXPECT_NEAR(s.state().mass[far], 0.4, 1e-12);
+  EXPECT_LT(std::abs(lattice_mass(s.state()) - m0) / m0, 1e-12);
+  EXPECT_FALSE(s.check().has_value());
+}

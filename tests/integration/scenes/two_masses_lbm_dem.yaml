@@ -5,6 +5,8 @@ run:
   duration: 1.0
 fluid:
   lattice_spacing: 0.1
+  domain_min: [0, 0, 0]   # not used by the coupled_mass substitute
+  domain_max: [1, 1, 1]
 grains: {}
 solvers:
   lbm:

@@ -1,0 +1,199 @@
+#include "lbm_solver/driver/lbm_scene.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/error/error.hpp"
+#include "common/scene/scene.hpp"
+#include "lbm_solver/physics/geometry.hpp"
+
+namespace dfb::lbm {
+namespace {
+
+Vec3 v3(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
+
+double dot(const Vec3& a, const Vec3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+// The solid side of one of the scene's walls, as the DEM sees it (dem_solver/physics/walls):
+// grains live on the normal side of a plane, inside a box or cylinder with inside: true, and a
+// cut cylinder only exists where (p - point) . cut_normal <= 0 (the half pipe).
+Region solid_of_wall(const scene::Node& w) {
+  const std::string type = w.string("type");
+  if (type == "plane") {
+    const Vec3 p = v3(w.vec3("point")), n = v3(w.vec3("normal"));
+    if (!(dot(n, n) > 0)) throw SceneError(w.where("normal") + ": the normal must be non-zero");
+    return below_plane_region(p, n);
+  }
+  if (type == "box") {
+    const Vec3 lo = v3(w.vec3("min")), hi = v3(w.vec3("max"));
+    if (!(hi.x > lo.x && hi.y > lo.y && hi.z > lo.z))
+      throw SceneError(w.where("max") + ": every component must exceed walls[].min's");
+    Region box = box_region(lo, hi);
+    if (!w.boolean("inside")) return box;
+    return [box](const Vec3& p) { return !box(p); };
+  }
+  const Vec3 point = v3(w.vec3("point")), axis = v3(w.vec3("axis"));
+  if (!(dot(axis, axis) > 0)) throw SceneError(w.where("axis") + ": the axis must be non-zero");
+  Region cyl = cylinder_region(point, axis, w.number("radius"));
+  Region solid = cyl;
+  if (w.boolean("inside")) solid = [cyl](const Vec3& p) { return !cyl(p); };
+  if (!w.boolean("cut")) return solid;
+  const Vec3 cn = v3(w.vec3("cut_normal"));
+  return [solid, point, cn](const Vec3& p) {
+    return solid(p) && dot({p.x - point.x, p.y - point.y, p.z - point.z}, cn) <= 0;
+  };
+}
+
+Region fluid_region(const scene::Node& r) {
+  if (r.string("type") == "box") {
+    const Vec3 lo = v3(r.vec3("min")), hi = v3(r.vec3("max"));
+    if (!(hi.x >= lo.x && hi.y >= lo.y && hi.z >= lo.z))
+      throw SceneError(r.where("max") + ": every component must be at least fluid.regions[].min's");
+    return box_region(lo, hi);
+  }
+  const Vec3 n = v3(r.vec3("normal"));
+  if (!(dot(n, n) > 0)) throw SceneError(r.where("normal") + ": the normal must be non-zero");
+  return below_plane_region(v3(r.vec3("point")), n);
+}
+
+FluidSpec fluid_spec(const scene::Node& fluid) {
+  const auto rh = fluid.section("rheology");
+  const std::string model = rh.string("model");
+  FluidSpec f;
+  if (model == "newtonian") {
+    f.rheology = RheologyKind::kNewtonian;
+    f.viscosity = rh.number("viscosity");
+    return f;
+  }
+  f.rheology = model == "bingham" ? RheologyKind::kBingham : RheologyKind::kHerschelBulkley;
+  f.viscosity = rh.number("plastic_viscosity");
+  f.yield_stress = rh.number("yield_stress");
+  f.max_viscosity = rh.number("max_viscosity");
+  if (f.rheology == RheologyKind::kHerschelBulkley) {
+    f.consistency = rh.number("plastic_viscosity");
+    f.flow_index = rh.number("flow_index");
+  }
+  if (f.max_viscosity <= f.viscosity)
+    throw SceneError(fmt::format("{}: {} Pa s must exceed the plastic viscosity {} Pa s",
+                                 rh.where("max_viscosity"), f.max_viscosity, f.viscosity));
+  return f;
+}
+
+Grid make_grid(const scene::Node& fluid, double dx) {
+  const Vec3 lo = v3(fluid.vec3("domain_min")), hi = v3(fluid.vec3("domain_max"));
+  Grid g;
+  g.dx = dx;
+  g.origin = lo;
+  const double len[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
+  int* n[3] = {&g.nx, &g.ny, &g.nz};
+  double cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    if (!(len[a] > 0))
+      throw SceneError(fmt::format("{}: component {} must exceed fluid.domain_min's",
+                                   fluid.where("domain_max"), "xyz"[a]));
+    // Whole cells covering the box; the 1e-9 keeps an exact multiple from gaining a cell.
+    const double c = std::ceil(len[a] / dx - 1e-9);
+    cells *= c;
+    if (c > 1e6 || cells > 2e9)
+      throw SceneError(
+          fmt::format("{}: the lattice would have {:.3g} cells; raise "
+                      "fluid.lattice_spacing or shrink the domain",
+                      fluid.where("domain_max"), cells));
+    *n[a] = static_cast<int>(c);
+  }
+  g.periodic[0] = fluid.boolean("periodic_x");
+  g.periodic[1] = fluid.boolean("periodic_y");
+  g.periodic[2] = fluid.boolean("periodic_z");
+  return g;
+}
+
+}  // namespace
+
+SceneFluid build_fluid(const scene::Node& root) {
+  const auto fluid = root.section("fluid");
+  const double dx = fluid.number("lattice_spacing");
+  const double rho = fluid.number("density");
+  const auto g3 = scene::gravity_vector(root);
+  const Vec3 gravity = v3(g3);
+  SceneFluid out;
+  out.spec.fluid = fluid_spec(fluid);
+  out.spec.gravity = gravity;
+  out.spec.collision = fluid.string("collision") == "bgk" ? Collision::kBgk : Collision::kTrt;
+  out.spec.tau_max = fluid.number("tau_max");
+
+  // The time step: lattice Mach bound at the fastest expected speed (the flow's, or the grains'
+  // whose velocity is imposed on the lattice), gravity's lattice bound, and the plastic (or
+  // Newtonian) viscosity below tau_max.
+  TimeStepInputs ts;
+  ts.dx = dx;
+  ts.top_speed = fluid.number("max_speed");
+  if (root.has("grains"))
+    ts.top_speed = std::max(ts.top_speed, root.section("grains").number("impact_speed"));
+  ts.mach_max = fluid.number("mach_max");
+  ts.gravity = std::sqrt(dot(gravity, gravity));
+  ts.nu_max = out.spec.fluid.viscosity / rho;
+  ts.tau_max = out.spec.tau_max;
+  try {
+    out.step = choose_time_step(ts);
+    out.spec.units = Units(dx, out.step.dt, rho);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(fmt::format("{}: no LBM time step: {}", fluid.where(), e.what()));
+  }
+  LatticeModel model;
+  try {
+    model = make_lattice_model(out.spec);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(fmt::format("{}: {} (dx = {} m, dt = {:.4g} s set by {})",
+                                 fluid.where("rheology"), e.what(), dx, out.step.dt,
+                                 out.step.limit));
+  }
+
+  State st(make_grid(fluid, dx));
+  const Grid& grid = st.grid;
+  out.notes.push_back(fmt::format("lattice {} x {} x {} = {} cells of {} m (~{:.2f} GiB)", grid.nx,
+                                  grid.ny, grid.nz, grid.cells(), dx,
+                                  grid.cells() * 330.0 / (1 << 30)));
+  for (const auto& w : root.list("walls")) mark_walls(st, solid_of_wall(w));
+  for (const auto& o : fluid.list("outflow")) {
+    const Vec3 lo = v3(o.vec3("min")), hi = v3(o.vec3("max"));
+    mark_outflow(st, box_region(lo, hi));
+  }
+
+  const auto regions = fluid.list("regions");
+  if (regions.empty())
+    throw SceneError(fluid.where("regions") + ": no fluid region given; list at least one");
+  Region where = fluid_region(regions[0]);
+  for (std::size_t i = 1; i < regions.size(); ++i)
+    where = union_region(where, fluid_region(regions[i]));
+  const double volume = fluid.number("reservoir_volume");
+  if (volume > 0) {
+    const double placed = fill_reservoir(st, where, gravity, volume);
+    if (placed < volume * (1 - 1e-9))
+      throw SceneError(
+          fmt::format("{}: {} m^3 does not fit in fluid.regions ({:.6g} m^3 of "
+                      "free cells there)",
+                      fluid.where("reservoir_volume"), volume, placed));
+  } else {
+    fill_region(st, where);
+  }
+  finalize_fluid(st, model, fluid.boolean("hydrostatic"));
+  double cells_filled = 0;
+  for (std::size_t i = 0; i < grid.cells(); ++i) cells_filled += st.fill[i];
+  out.placed_volume = cells_filled * dx * dx * dx;
+  if (!(out.placed_volume > 0))
+    throw SceneError(fluid.where("regions") +
+                     ": the regions hold no free cell (all outside the domain or inside walls)");
+  out.notes.push_back(fmt::format("initial fluid {:.6g} m^3 ({:.6g} kg)", out.placed_volume,
+                                  out.placed_volume * rho));
+  out.state = std::move(st);
+  return out;
+}
+
+}  // namespace dfb::lbm
