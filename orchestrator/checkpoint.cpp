@@ -87,7 +87,8 @@ void prune_checkpoints(const std::string& run_dir, std::size_t keep) {
   for (std::size_t i = keep; i < folders.size(); ++i) fs::remove_all(folders[i]);
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(run_dir + "/checkpoints", ec))
-    if (e.path().extension() == ".tmp") fs::remove_all(e.path());
+    if (e.path().extension() == ".tmp" || e.path().extension() == ".stale")
+      fs::remove_all(e.path());
 }
 
 }  // namespace dfb::orchestrator

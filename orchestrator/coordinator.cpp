@@ -226,7 +226,8 @@ class Run {
     coupling::PlanInput in;
     auto root = scene_.root();
     auto cp = root.section("coupling");
-    in.duration = root.section("run").number("duration");
+    in.duration =
+        options_.duration > 0 ? options_.duration : root.section("run").number("duration");
     in.window_lbm_steps = static_cast<std::uint32_t>(cp.integer("window_lbm_steps"));
     in.dem_steps_per_exchange = static_cast<std::uint32_t>(cp.integer("dem_steps_per_exchange"));
     in.window = cp.number("window");
@@ -306,6 +307,10 @@ class Run {
     nlohmann::json j = {{"run_id", report_.run_id},
                         {"scene", fs::absolute(scene_.file()).string()},
                         {"scene_sha256", scene_sha_}};
+    // Command-line overrides, so that `resume` continues the same run.
+    if (options_.duration > 0) j["duration"] = options_.duration;
+    if (options_.checkpoint_every >= 0) j["checkpoint_every"] = options_.checkpoint_every;
+    if (options_.checkpoint_wall >= 0) j["checkpoint_wall"] = options_.checkpoint_wall;
     std::ofstream(report_.out_dir + "/run.json") << j.dump(2) << "\n";
   }
 
@@ -340,6 +345,12 @@ class Run {
       io::write_state(dir + "/orchestrator.h5", state);
       files.push_back("orchestrator.h5");
       write_manifest(dir, m, files);
+      // A checkpoint of this window may exist already: one refused at resume (corrupt, or
+      // unfinished). The new one replaces it; the older checkpoints stay untouched meanwhile.
+      if (fs::exists(final_dir)) {
+        fs::rename(final_dir, final_dir + ".stale");
+        fs::remove_all(final_dir + ".stale");
+      }
       fs::rename(dir, final_dir);
       prune_checkpoints(report_.out_dir, checkpoint_keep_);
     } catch (const std::exception& e) {
@@ -477,6 +488,9 @@ int resume_run(RunOptions options) {
   try {
     j = nlohmann::json::parse(in);
     options.scene_file = j.at("scene").get<std::string>();
+    options.duration = j.value("duration", -1.0);
+    if (options.checkpoint_every < 0) options.checkpoint_every = j.value("checkpoint_every", -1L);
+    if (options.checkpoint_wall < 0) options.checkpoint_wall = j.value("checkpoint_wall", -1.0);
   } catch (const nlohmann::json::exception& e) {
     log::error(run_file + ": unreadable: " + e.what());
     return 2;

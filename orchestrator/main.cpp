@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
       "Seconds of wall time between checkpoints (overrides run.checkpoint_wall_interval)");
   run->add_option("--checkpoint-every", opts.checkpoint_every,
                   "Windows between checkpoints (overrides run.checkpoint_every)");
+  run->add_option("--duration", opts.duration,
+                  "Simulated seconds to run (overrides run.duration), e.g. for a quick look")
+      ->check(CLI::PositiveNumber);
 
   orchestrator::RunOptions resume_opts;
   auto* resume = app.add_subcommand("resume", "Continue a run from its newest complete checkpoint");

@@ -1,6 +1,7 @@
 #include "lbm_solver/physics/free_surface.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace dfb::lbm {
 namespace {
@@ -21,6 +22,27 @@ template <class Fn>
 void neighbours(const Grid& g, std::size_t idx, Fn&& fn) {
   const Xyz c = coords(g, idx);
   for_each_neighbour(g, c.x, c.y, c.z, [&](int, std::size_t nb) { fn(nb); });
+}
+
+// Cells within `r` cells of idx along every axis (a (2r+1)^3 box without idx), honouring
+// periodicity; in z, y, x order, so callers are deterministic.
+template <class Fn>
+void box_neighbours(const Grid& g, std::size_t idx, int r, Fn&& fn) {
+  const Xyz c = coords(g, idx);
+  const int dims[3] = {g.nx, g.ny, g.nz};
+  for (int dz = -r; dz <= r; ++dz)
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        int p[3] = {c.x + dx, c.y + dy, c.z + dz};
+        bool ok = true;
+        for (int a = 0; a < 3; ++a) {
+          if (p[a] >= 0 && p[a] < dims[a]) continue;
+          if (!g.periodic[a] || dims[a] <= 2 * r) ok = false;
+          p[a] = (p[a] + dims[a]) % dims[a];
+        }
+        if (ok) fn(g.index(p[0], p[1], p[2]));
+      }
 }
 
 // A droplet: a cluster of at most kDropletCells interface cells, none with a liquid neighbour,
@@ -60,27 +82,21 @@ void merge_droplets(State& s, std::vector<double>& other, std::vector<double>& r
     int best_d2 = 1 << 30;
     for (std::size_t c : cluster) {
       const Xyz x = coords(g, c);
-      const int dims[3] = {g.nx, g.ny, g.nz};
-      for (int dz = -2; dz <= 2; ++dz)
-        for (int dy = -2; dy <= 2; ++dy)
-          for (int dx = -2; dx <= 2; ++dx) {
-            int p[3] = {x.x + dx, x.y + dy, x.z + dz};
-            bool ok = true;
-            for (int a = 0; a < 3; ++a) {
-              if (p[a] >= 0 && p[a] < dims[a]) continue;
-              if (!g.periodic[a]) ok = false;
-              p[a] = (p[a] + dims[a]) % dims[a];
-            }
-            if (!ok) continue;
-            const std::size_t j = g.index(p[0], p[1], p[2]);
-            if (s.flag[j] != Cell::kInterface) continue;
-            if (std::find(cluster.begin(), cluster.end(), j) != cluster.end()) continue;
-            const int d2 = dx * dx + dy * dy + dz * dz;
-            if (d2 < best_d2 || (d2 == best_d2 && j < best)) {
-              best = j;
-              best_d2 = d2;
-            }
-          }
+      box_neighbours(g, c, 2, [&](std::size_t j) {
+        if (s.flag[j] != Cell::kInterface) return;
+        if (std::find(cluster.begin(), cluster.end(), j) != cluster.end()) return;
+        const Xyz y = coords(g, j);
+        // Distance on the torus for periodic axes (the box never exceeds half a period).
+        auto d = [](int a, int b, int len) {
+          return std::min(std::abs(a - b), len - std::abs(a - b));
+        };
+        const int dx = d(x.x, y.x, g.nx), dy = d(x.y, y.y, g.ny), dz = d(x.z, y.z, g.nz);
+        const int d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 < best_d2 || (d2 == best_d2 && j < best)) {
+          best = j;
+          best_d2 = d2;
+        }
+      });
     }
     for (std::size_t c : cluster) {
       if (best < n) {
@@ -174,6 +190,7 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
     return k;
   };
   std::size_t rec[kQ];
+  std::vector<std::size_t> share_scratch;
   for (std::size_t i : to_gas) {  // isolated cells keep their mass and stay interface
     if (mark[i] == kToGas && recipients(i, rec) == 0) {
       mark[i] = kNone;
@@ -188,8 +205,25 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
       for (int r = 0; r < k; ++r) s.mass[rec[r]] += excess / k;
       s.mass[i] = rho[i];
     } else {
-      for (int q = 0; q < kQ; ++q) s.f[q * n + i] += kW[q] * excess;
-      rho[i] += excess;  // mass stays m = new density
+      // No interface neighbour: typically the last cell of a collapsing gas pocket, nearly
+      // empty (excess ~ -rho). Kept in its own distributions that deficit would leave a cell of
+      // density ~0 and blow up, so it is shared by the cell and the liquid cells within two
+      // cells of it, as a density change of at most 1/125 per cell that then relaxes as a
+      // pressure wave. Mass is conserved exactly.
+      std::vector<std::size_t>& liq = share_scratch;
+      liq.clear();
+      box_neighbours(g, i, 2, [&](std::size_t nb) {
+        if (s.flag[nb] == Cell::kLiquid && mark[nb] == kNone) liq.push_back(nb);
+      });
+      const double share = excess / double(liq.size() + 1);
+      for (int q = 0; q < kQ; ++q) s.f[q * n + i] += kW[q] * share;
+      rho[i] += share;
+      s.mass[i] = rho[i];
+      for (std::size_t nb : liq) {
+        for (int q = 0; q < kQ; ++q) s.f[q * n + nb] += kW[q] * share;
+        rho[nb] += share;
+        s.mass[nb] += share;
+      }
     }
     s.fill[i] = 1.0;
     ++cnt.to_liquid;

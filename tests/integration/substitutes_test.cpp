@@ -92,13 +92,23 @@ TEST(Scenes, CheckListsTheSolversAScenesNeeds) {
   EXPECT_THAT(read_file(log), HasSubstr("valid; solvers: lbm dem; couplings: lbm-dem"));
 }
 
-// Every scene shipped in scenes/ runs (they are short by design).
+// Every scene shipped in scenes/ runs: its first 0.1 s of simulated time (--duration), which
+// builds every model, starts every solver the scene needs and couples them for many windows.
 TEST(Scenes, EveryShippedSceneRuns) {
   for (const auto& entry : std::filesystem::directory_iterator(DFB_SHIPPED_SCENES_DIR)) {
     if (entry.path().extension() != ".yaml") continue;
     std::string out = fresh_dir("scene-" + entry.path().stem().string());
-    EXPECT_EQ(orchestrate(entry.path().string(), out), 0) << entry.path() << "\n"
-                                                          << read_file(out + ".log");
+    EXPECT_EQ(run({bin("orchestrator"), "run", entry.path().string(), "--out", out, "--quiet",
+                   "--duration", "0.1"},
+                  out + ".log"),
+              0)
+        << entry.path() << "\n"
+        << read_file(out + ".log");
+    const auto r = report(out);
+    const double window = r["plan"]["window_dt"].get<double>();
+    const double t = r["windows_done"].get<double>() * window;
+    EXPECT_GE(t, 0.1 * (1 - 1e-9)) << entry.path();  // whole windows covering --duration
+    EXPECT_LT(t, 0.1 + window) << entry.path();
   }
 }
 

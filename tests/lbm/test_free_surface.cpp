@@ -136,3 +136,38 @@ TEST(lbm_FreeSurface, DropletsMergeIntoTheSurfaceOrStayAtRest) {
   EXPECT_LT(std::abs(lattice_mass(s.state()) - m0) / m0, 1e-12);
   EXPECT_FALSE(s.check().has_value());
 }
+
+// A gas pocket trapped under liquid (as when a front overruns the corner of a wall) collapses:
+// its last, nearly empty cells lose their gas neighbours and become liquid with a deficit of
+// almost a whole cell of mass. Shared among the liquid around them, the deficit leaves every
+// density positive and near 1; kept in one cell it left a density near 0 and the run diverged.
+TEST(lbm_FreeSurface, CollapsingGasPocketStaysStableAndConservesMass) {
+  const double g = 1e-3;
+  const ModelSpec spec = lattice_spec(0.6, {0, 0, -g});
+  const LatticeModel m = make_lattice_model(spec);
+  State st(make_grid(12, 12, 16, false, false, false));
+  const Region pocket = box_region({5, 5, 4}, {7, 7, 6});  // 2x2x2 cells, 8 below the surface
+  fill_region(st, subtract_region(below_plane_region({0, 0, 14}, {0, 0, 1}), pocket));
+  finalize_fluid(st, m, true);
+  Solver s(st, spec);
+  const double m0 = lattice_mass(s.state());
+  double rho_min = 1e9;
+  int gas_left = 0;
+  for (int t = 0; t < 400; ++t) {
+    s.advance(1);
+    const auto chk = s.check();
+    ASSERT_FALSE(chk.has_value()) << chk->message;
+    const State& cur = s.state();
+    gas_left = 0;
+    for (std::size_t i = 0; i < cur.grid.cells(); ++i) {
+      const Vec3 c = cur.grid.centre(int(i % 12), int((i / 12) % 12), int(i / 144));
+      if (pocket(c) && cur.flag[i] == Cell::kGas) ++gas_left;
+      if (cur.flag[i] == Cell::kLiquid) rho_min = std::min(rho_min, density(cur, i));
+    }
+  }
+  EXPECT_EQ(gas_left, 0) << "the pocket did not collapse";
+  // 0.9: the deficit of one cell spread over up to 125 cells is < 1 %; the collapse also sends
+  // a pressure wave, and hydrostatic density at the top is 1 - 3 g * 0 = 1 (gas density 1).
+  EXPECT_GT(rho_min, 0.9);
+  EXPECT_LT(std::abs(lattice_mass(s.state()) - m0) / m0, 1e-12);
+}
