@@ -13,7 +13,8 @@ add_library(dfb_protocol STATIC transport/socket.cpp protocol/envelope.cpp proto
 target_link_libraries(dfb_protocol PUBLIC dfb_common_base dfb_proto PRIVATE PkgConfig::ZMQ
                                           dfb_warnings)
 
-add_library(dfb_io STATIC io/series.cpp io/state_file.cpp run/progress.cpp trace/trace.cpp)
+add_library(dfb_io STATIC io/series.cpp io/state_file.cpp io/fields.cpp io/fields_xdmf.cpp
+                   run/progress.cpp trace/trace.cpp)
 target_link_libraries(dfb_io PUBLIC dfb_common_base PRIVATE hdf5::hdf5 OpenSSL::Crypto dfb_warnings)
 target_include_directories(dfb_io PRIVATE ${HDF5_INCLUDE_DIRS})
 
