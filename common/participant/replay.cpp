@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -97,7 +96,9 @@ int replay(Solver& solver, const std::string& path, std::uint64_t from_window, d
     if (in.has_configure()) {
       const auto& c = in.configure();
       scene.emplace(scene::Scene::from_text(c.scene_yaml(), c.scene_path()));
-      ConfigureContext ctx{*scene, c.role(), std::filesystem::temp_directory_path().string(), {}};
+      // No output folder: a replay must not overwrite the recorded run's field files (nor put
+      // them in a shared temporary folder); solvers write no fields without one.
+      ConfigureContext ctx{*scene, c.role(), "", {}};
       for (const auto& name : c.couplings()) ctx.couplings.push_back(name);
       data::Payload initial;
       TimeStep step = solver.configure(ctx, initial);

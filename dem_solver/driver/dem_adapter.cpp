@@ -7,6 +7,7 @@
 #include <random>
 
 #include "common/error/error.hpp"
+#include "common/io/fields.hpp"
 #include "common/io/state_file.hpp"
 #include "common/participant/solver.hpp"
 #include "common/scene/scene.hpp"
@@ -30,6 +31,8 @@ class DemSolver : public participant::Solver {
     sw_.emplace(build_world(ctx.scene.root(), rng));
     with_nodes_ = ctx.coupled("dem-shell");
     to_lbm_ = ctx.coupled("lbm-dem");
+    // Every role writes its fields into RUN_DIR/fields/ (docs/outputs.md); no folder, no fields.
+    fields_dir_ = ctx.output_dir.empty() ? "" : ctx.output_dir + "/fields";
     limits_.max_overlap_ratio = sw_->max_overlap_ratio;
     step_ = time_step();
     if (to_lbm_) {
@@ -86,6 +89,8 @@ class DemSolver : public participant::Solver {
       out.has_grains = true;
       fill_grains(out.grains);
     }
+    if (iv.write_fields && iv.exchange + 1 == iv.exchanges && !fields_dir_.empty())
+      write_fields(iv);
   }
 
   participant::Diagnostics report() override {
@@ -169,7 +174,40 @@ class DemSolver : public participant::Solver {
     }
   }
 
+  // One frame per output window, named by the window: a resumed run rewrites the frames after
+  // its checkpoint with the same bytes.
+  void write_fields(const participant::Interval& iv) const {
+    const GrainState& g = sw_->world.grains();
+    io::FieldFrame f;
+    f.topology = io::FieldFrame::Topology::kPoints;
+    f.time = iv.t_end();
+    f.index = iv.window;
+    io::FieldArray id{"id", "", 1, true, {}, true};  // float64: ids stay exact up to 2^53
+    io::FieldArray radius{"radius", "m", 1, true, {}, false};
+    io::FieldArray mass{"mass", "kg", 1, true, {}, false};
+    io::FieldArray speed{"speed", "m/s", 1, true, {}, false};
+    io::FieldArray velocity{"velocity", "m/s", 3, true, {}, false};
+    io::FieldArray spin{"angular_velocity", "rad/s", 3, true, {}, false};
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      f.points.insert(f.points.end(), {g.x[i].x, g.x[i].y, g.x[i].z});
+      id.values.push_back(static_cast<double>(g.id[i]));
+      radius.values.push_back(g.radius[i]);
+      mass.values.push_back(g.mass[i]);
+      speed.values.push_back(norm(g.v[i]));
+      velocity.values.insert(velocity.values.end(), {g.v[i].x, g.v[i].y, g.v[i].z});
+      spin.values.insert(spin.values.end(), {g.w[i].x, g.w[i].y, g.w[i].z});
+    }
+    for (io::FieldArray* a : {&id, &radius, &mass, &speed, &velocity, &spin})
+      f.arrays.push_back(std::move(*a));
+    try {
+      io::write_field_frame(fields_dir_, "grains", f);
+    } catch (const std::exception& e) {
+      throw SolverError(std::string("cannot write the grain fields: ") + e.what(), "fields");
+    }
+  }
+
   std::optional<SceneWorld> sw_;
+  std::string fields_dir_;
   participant::TimeStep step_;
   DivergenceLimits limits_;
   bool with_nodes_ = false, to_lbm_ = false;

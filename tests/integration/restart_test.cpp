@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <map>
 #include <thread>
 
 #include "tests/integration/harness.hpp"
@@ -158,15 +159,25 @@ TEST_F(Finished, SolverKilledMidRunThenResumed) {
   EXPECT_EQ(read_file(out + "/series.h5"), straight_);
 }
 
+// Every file under `dir`, by path relative to it, with its bytes.
+std::map<std::string, std::string> files_under(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = read_file(e.path());
+  return out;
+}
+
 // The real solvers (DEM grains against the flexible shell barrier, contact springs active at
 // the checkpoint): resuming from a checkpoint taken mid-impact recomputes the rest of the run
-// identically, byte for byte.
+// identically, byte for byte, time series and field files alike.
 TEST(Restart, DemAndShellResumeBitIdentical) {
   std::string dir = fresh_dir("demshell");
   std::string scene = dir + "/demo.yaml";
   {
     std::string text = read_file(std::string(DFB_SHIPPED_SCENES_DIR) + "/demo.yaml");
-    text.replace(text.find("duration: 0.3"), 13, "duration: 0.1");
+    // Field frames every 0.0095 s: about windows 94, 188, ..., 846 before the checkpoint of
+    // window 900, and 940 and the last one after it.
+    text.replace(text.find("duration: 0.3"), 13, "duration: 0.1\n  output_interval: 0.0095");
     std::ofstream(scene) << text;
   }
   const std::string out = dir + "/out";
@@ -178,13 +189,23 @@ TEST(Restart, DemAndShellResumeBitIdentical) {
   const std::string straight = read_file(out + "/series.h5");
   ASSERT_GT(report(out)["final_figures"]["shell.max_displacement"].get<double>(), 0.01)
       << "no impact before the end: the test would prove nothing";
-  // Keep only the checkpoint of window 900 (mid-impact) and resume from it.
+  const auto fields = files_under(out + "/fields");
+  ASSERT_TRUE(fields.contains("grains.xdmf"));
+  ASSERT_EQ(fields.size(), 1u + 11u) << "the index, a frame every 0.0095 s (10) and the last";
+  // Keep only the checkpoint of window 900 (mid-impact) and resume from it, with the frames
+  // after it gone so that the resumed run must write them again.
   for (const auto& e : fs::directory_iterator(out + "/checkpoints"))
     if (e.path().filename() != "w000000000900") fs::remove_all(e.path());
+  for (const auto& e : fs::directory_iterator(out + "/fields/grains"))
+    if (e.path().filename().string() >= "grains_00000900.h5") fs::remove(e.path());
   ASSERT_EQ(run({bin("orchestrator"), "resume", out, "--quiet"}, dir + "/resume.log"), 0)
       << read_file(dir + "/resume.log");
   EXPECT_EQ(report(out)["resumed_from_window"].get<int>(), 900);
   EXPECT_EQ(read_file(out + "/series.h5"), straight);
+  const auto resumed = files_under(out + "/fields");
+  EXPECT_EQ(resumed.size(), fields.size());
+  for (const auto& [name, bytes] : fields)
+    EXPECT_TRUE(resumed.contains(name) && resumed.at(name) == bytes) << name << " differs";
 }
 
 // Checkpoints by wall time (here: after every window that took any time) resume identically.
