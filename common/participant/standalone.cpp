@@ -48,14 +48,17 @@ int run_standalone(Solver& solver, const ProgramInfo& info, const std::string& s
   io::Series series;
   run::Progress progress(info.name, plan.windows, plan.end_time());
   const double output_interval = root.section("run").number("output_interval");
-  std::uint64_t next_output = 0;
+  // The same output windows as the orchestrator's (coordinator.cpp): the first at
+  // t >= output_interval, then one per interval reached, so a standalone run and a coupled one
+  // write the same field frames.
+  std::uint64_t next_output = 1;
   auto t0 = std::chrono::steady_clock::now();
   data::Payload inputs, outputs;
   for (std::uint64_t w = 0; w < plan.windows; ++w) {
     Interval iv{w, 0, 1, plan.window_dt, role.steps_per_interval, false};
-    if (output_interval > 0 && iv.t_end() >= next_output * output_interval) {
+    if (output_interval > 0 && iv.t_end() >= next_output * output_interval * (1 - 1e-12)) {
       iv.write_fields = true;
-      ++next_output;
+      while (next_output * output_interval <= iv.t_end() * (1 + 1e-12)) ++next_output;
     }
     if (w + 1 == plan.windows) iv.write_fields = true;
     outputs = data::Payload{};
