@@ -10,7 +10,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -106,6 +105,18 @@ io::FieldFrame two_grains(std::uint64_t index, double time) {
               {"radius", "m", 1, true, {0.1, 0.25}, false},
               {"velocity", "m/s", 3, true, {1, 2, 3, 4, 5, 6}, false}};
   return f;
+}
+
+// Every piece of `text` between `open` and the next `close` (the XDMF is simple enough).
+std::vector<std::string> between(const std::string& text, const std::string& open,
+                                 const std::string& close) {
+  std::vector<std::string> out;
+  for (auto at = text.find(open); at != std::string::npos; at = text.find(open, at)) {
+    at += open.size();
+    const auto end = text.find(close, at);
+    out.push_back(text.substr(at, end - at));
+  }
+  return out;
 }
 
 // The message of the std::runtime_error that writing `f` throws, or "" if it does not.
@@ -212,21 +223,21 @@ TEST(Fields, XdmfListsEveryFrameInIndexOrderWithItsTime) {
   EXPECT_THAT(xdmf, HasSubstr("<Xdmf Version=\"3.0\">"));
   EXPECT_THAT(xdmf, HasSubstr("CollectionType=\"Temporal\""));
 
-  std::vector<std::string> times, grids;
-  std::regex time_re("<Time Value=\"([^\"]+)\"/>"), grid_re("<Grid Name=\"(grains_\\d+)\"");
-  for (std::sregex_iterator it(xdmf.begin(), xdmf.end(), time_re), end; it != end; ++it)
-    times.push_back((*it)[1]);
-  for (std::sregex_iterator it(xdmf.begin(), xdmf.end(), grid_re), end; it != end; ++it)
-    grids.push_back((*it)[1]);
+  const std::vector<std::string> times = between(xdmf, "<Time Value=\"", "\"/>");
+  std::vector<std::string> grids;
+  for (const auto& g : between(xdmf, "<Grid Name=\"", "\""))
+    if (g != "grains") grids.push_back(g);
   EXPECT_EQ(times, (std::vector<std::string>{"0.2", "0.5", "1"}));
   EXPECT_EQ(grids,
             (std::vector<std::string>{"grains_00000002", "grains_00000005", "grains_00000010"}));
 
   // Every heavy-data reference, relative to the xdmf file, names an existing dataset.
-  std::regex ref_re("Format=\"HDF\">([^:<]+):([^<]+)</DataItem>");
   int refs = 0;
-  for (std::sregex_iterator it(xdmf.begin(), xdmf.end(), ref_re), end; it != end; ++it, ++refs)
-    EXPECT_TRUE(dataset_exists(dir + "/" + (*it)[1].str(), (*it)[2])) << (*it)[0];
+  for (const auto& ref : between(xdmf, "Format=\"HDF\">", "</DataItem>")) {
+    ++refs;
+    const auto colon = ref.find(':');
+    EXPECT_TRUE(dataset_exists(dir + "/" + ref.substr(0, colon), ref.substr(colon + 1))) << ref;
+  }
   EXPECT_EQ(refs, 3 * 5);  // vertices, points, id, radius, velocity per frame
   EXPECT_EQ(xdmf.find("grains_3.h5"), std::string::npos);
   EXPECT_EQ(xdmf.find("00000007"), std::string::npos);
