@@ -187,25 +187,75 @@ void declare_barrier(Builder& b) {
             "The flexible barrier, solved by the shell role. Leave it out for a run without "
             "barrier: no shell_solver is launched.");
   b.section("barrier.mesh", "Geometry of the barrier's control mesh.");
-  b.choice("barrier.mesh.type", "half_disc", {"half_disc", "obj"},
-           "Generated half disc spanning the channel, or a triangle mesh from an OBJ file.");
-  b.str("barrier.mesh.file", "", "OBJ file (type obj), relative to the scene file.");
+  b.choice("barrier.mesh.type", "half_disc", {"half_disc", "obj", "gmsh"},
+           "Generated half disc spanning the channel, or a triangle mesh from a file (Wavefront "
+           "OBJ, or Gmsh .msh in ASCII format 2.2 or 4.1), in scene coordinates (m).");
+  b.str("barrier.mesh.file", "",
+        "Mesh file (types obj and gmsh), relative to the scene file's folder.");
   b.vec3("barrier.mesh.center", "m", "[0, 0, 0]",
          "Centre of the half disc; the disc lies in the plane x = center.x, below z = center.z.");
   b.num("barrier.mesh.radius", "m", "4", kPositive, "Radius of the half disc.");
   b.num("barrier.mesh.spacing", "m", "0.3", kPositive,
         "Node spacing of the generated mesh; grains smaller than it pass through.");
   b.section("barrier.material", "Equivalent shell material of the net.");
-  b.num("barrier.material.young_modulus", "Pa", "2.6e8", kPositive, "Young's modulus E_s.");
-  b.num("barrier.material.poisson_ratio", "", "0.3", Range{-1, 0.5, true, true}, "nu_s.");
+  b.num("barrier.material.young_modulus", "Pa", "2.6e8", kPositive,
+        "Young's modulus E_s (not with barrier.material.cable, which computes it).");
+  b.num("barrier.material.poisson_ratio", "", "0.3", Range{0, 0.5, false, true}, "nu_s.");
   b.num("barrier.material.thickness", "m", "0.01", kPositive, "Shell thickness h_s.");
   b.num("barrier.material.density", "kg/m^3", "7850", kPositive, "Shell mass density.");
+  b.section("barrier.material.cable",
+            "The cable net the shell stands for: E_s = pi E_c r_c^2 / (s h_s), the paper's "
+            "equal-stretching-stiffness rule, instead of barrier.material.young_modulus.");
+  b.num("barrier.material.cable.radius", "m", std::nullopt, kPositive, "Cable radius r_c.");
+  b.num("barrier.material.cable.spacing", "m", std::nullopt, kPositive, "Cable spacing s.");
+  b.num("barrier.material.cable.young_modulus", "Pa", std::nullopt, kPositive,
+        "Young's modulus of the cable steel E_c.");
   b.num("barrier.stiffening_factor", "", "10", Range{0, 1e6, true, false},
         "Young's modulus factor of the top rim's elements (the paper: 10).");
   b.num("barrier.stiffened_height", "m", "0.3", kNonNegative,
-        "Height below the free top edge whose elements are stiffened; 0: none.");
+        "Height below the barrier's highest node whose elements are stiffened; 0: none.");
+  b.list("barrier.supports",
+         "Supports on node sets chosen by geometry. Absent: the half disc pinned along its arc "
+         "(an imported mesh needs this list).");
+  b.choice("barrier.supports[].type", std::nullopt, {"pinned", "clamped"},
+           "pinned: translations fixed, rotation free. clamped: the nodes and their neighbours "
+           "fixed (the tangent plane held, to first order in the spacing).");
+  b.choice("barrier.supports[].select", std::nullopt, {"arc", "box", "plane", "indices"},
+           "Which nodes: on a circle (center, axis, radius), in a box (min, max), on a plane "
+           "(point, normal), or listed (nodes).");
+  b.vec3("barrier.supports[].center", "m", "[0, 0, 0]", "Centre of the circle (arc).");
+  b.vec3("barrier.supports[].axis", "", "[1, 0, 0]", "Axis of the circle (arc).");
+  b.num("barrier.supports[].radius", "m", "0", kNonNegative, "Radius of the circle (arc).");
+  b.vec3("barrier.supports[].min", "m", "[0, 0, 0]", "Lower corner (box).");
+  b.vec3("barrier.supports[].max", "m", "[0, 0, 0]", "Upper corner (box).");
+  b.vec3("barrier.supports[].point", "m", "[0, 0, 0]", "A point of the plane (plane).");
+  b.vec3("barrier.supports[].normal", "", "[0, 0, 1]", "Normal of the plane (plane).");
+  b.num("barrier.supports[].tolerance", "m", "0", kNonNegative,
+        "Distance within which a node is on the arc, plane or in the box; 0: 1e-6 times the "
+        "mesh's bounding-box diagonal.");
+  b.str("barrier.supports[].nodes", "",
+        "Node ids (indices), e.g. \"0 4 10-20\" (ranges inclusive).");
+  b.choice("barrier.integrator", "explicit", {"explicit", "implicit", "static"},
+           "explicit: central differences at the stable step (reported). implicit: Newmark "
+           "average acceleration with Newton iterations, unconditionally stable. static: at "
+           "each exchange, equilibrium under the current loads (quasi-static; velocities from "
+           "the change over the interval).");
+  b.num("barrier.time_step", "s", "0", kNonNegative,
+        "implicit: largest step; 0: one step per DEM exchange (needs a DEM or "
+        "coupling.window).");
+  b.choice("barrier.linear_solver", "direct", {"direct", "conjugate_gradient"},
+           "implicit: sparse LDLT, or Jacobi-preconditioned CG (fast when the mass term "
+           "dominates, i.e. small steps).");
+  b.integer("barrier.load_steps", "10", Range{1, 1e6},
+            "static: load increments of the first (self-weight) equilibrium; an exchange whose "
+            "Newton iterations fail is retried with its load change split into up to this many "
+            "increments.");
   b.num("barrier.mass_damping", "1/s", "0", kNonNegative,
-        "Rayleigh mass-proportional damping alpha of the shell (force alpha M v).");
+        "Rayleigh mass-proportional damping alpha of the shell (force alpha M v); explicit "
+        "and implicit.");
+  b.num("barrier.stiffness_damping", "s", "0", kNonNegative,
+        "Rayleigh stiffness-proportional damping beta (force beta K v, K the current "
+        "tangent); implicit only.");
 }
 
 void declare_solvers(Builder& b) {

@@ -74,8 +74,9 @@ TEST(Substitutes, SolverWithoutPhysicsRefusesClearly) {
                         "implemented in this build yet."));
 }
 
-// The shell solver builds only the half-disc barrier so far, and says so for other meshes.
-TEST(Substitutes, ShellSolverRefusesAnObjBarrierByName) {
+// The shell solver reads OBJ barriers too, and refuses one that cannot carry a shell (a single
+// vertex, no triangles), naming the key and the file.
+TEST(Substitutes, ShellSolverRefusesAnObjBarrierWithoutTriangles) {
   std::string dir = fresh_dir("shell-obj");
   std::string scene =
       scene_variant("substitutes_single_contact.yaml", dir + "/s.yaml",
@@ -83,7 +84,8 @@ TEST(Substitutes, ShellSolverRefusesAnObjBarrierByName) {
                      {"file: single_vertex.obj", "file: " + scene_path("single_vertex.obj")}});
   EXPECT_EQ(orchestrate(scene, dir + "/out"), 1);
   EXPECT_THAT(report(dir + "/out")["status"].get<std::string>(),
-              HasSubstr("barrier.mesh.type: shell_solver supports only the half_disc barrier"));
+              HasSubstr("barrier.mesh.file: " + scene_path("single_vertex.obj") +
+                        ": the mesh has no triangles"));
 }
 
 TEST(Scenes, CheckListsTheSolversAScenesNeeds) {

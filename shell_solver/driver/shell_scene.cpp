@@ -1,0 +1,233 @@
+#include "shell_solver/driver/shell_scene.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "common/error/error.hpp"
+#include "common/scene/scene.hpp"
+#include "shell_solver/physics/material.hpp"
+#include "shell_solver/physics/mesh.hpp"
+
+namespace dfb::shell {
+namespace {
+
+Vec3 v3(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
+
+double bbox_diagonal(const Mesh& m) {
+  Vec3 lo{m.nodes[0]}, hi{m.nodes[0]};
+  for (const auto& p : m.nodes)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  return std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+}
+
+// The scene's half disc: centre of the free top edge at barrier.mesh.center, the disc below
+// it in the plane x = center.x (the library builds it with the top edge at z = radius).
+Mesh half_disc(const scene::Node& m) {
+  const double r = m.number("radius");
+  const auto c = m.vec3("center");
+  Mesh mesh = make_half_disc(r, m.number("spacing"));
+  for (auto& p : mesh.nodes) p = {p[0] + c[0], p[1] + c[1], p[2] + c[2] - r};
+  return mesh;
+}
+
+Mesh imported(const scene::Node& m, const std::string& type, const std::string& scene_file) {
+  std::filesystem::path file = m.string("file");
+  if (file.empty())
+    throw SceneError(fmt::format("{}: a mesh file is needed for type {}", m.where("file"), type));
+  if (file.is_relative()) file = std::filesystem::path(scene_file).parent_path() / file;
+  Mesh mesh;
+  try {
+    mesh = type == "obj" ? read_obj_file(file.string()) : read_gmsh_file(file.string());
+    if (mesh.num_triangles() == 0) throw std::runtime_error("the mesh has no triangles");
+    mesh.validate();
+  } catch (const std::exception& e) {
+    throw SceneError(fmt::format("{}: {}: {}", m.where("file"), file.string(), e.what()));
+  }
+  return mesh;
+}
+
+ShellMaterial material(const scene::Node& mat, std::vector<std::string>& notes) {
+  const double h = mat.number("thickness");
+  double e = mat.number("young_modulus");
+  if (mat.has("cable")) {
+    if (mat.has("young_modulus"))
+      throw SceneError(mat.where("young_modulus") +
+                       ": give either young_modulus or cable (which computes it), not both");
+    const auto c = mat.section("cable");
+    const double rc = c.number("radius"), s = c.number("spacing"), ec = c.number("young_modulus");
+    e = equivalent_net_modulus(rc, s, ec, h);
+    notes.push_back(fmt::format(
+        "equivalent-net modulus E_s = pi E_c r_c^2 / (s h_s) = {:.4g} Pa (r_c = {:g} m, "
+        "s = {:g} m, E_c = {:g} Pa, h_s = {:g} m)",
+        e, rc, s, ec, h));
+  }
+  try {
+    return ShellMaterial::make(e, mat.number("poisson_ratio"), h, mat.number("density"));
+  } catch (const std::invalid_argument& err) {
+    throw SceneError(fmt::format("{}: {}", mat.where(), err.what()));
+  }
+}
+
+std::vector<int> select_nodes(const scene::Node& s, const Mesh& mesh, double default_tol) {
+  const std::string how = s.string("select");
+  const double tol = s.number("tolerance") > 0 ? s.number("tolerance") : default_tol;
+  std::vector<int> nodes;
+  try {
+    if (how == "arc") {
+      if (!(s.number("radius") > 0))
+        throw SceneError(s.where("radius") + ": select arc needs the circle's radius (> 0)");
+      nodes = nodes_on_arc(mesh, v3(s.vec3("center")), v3(s.vec3("axis")), s.number("radius"), tol);
+    } else if (how == "box") {
+      Vec3 lo = v3(s.vec3("min")), hi = v3(s.vec3("max"));
+      for (int k = 0; k < 3; ++k) {
+        if (lo[k] > hi[k])
+          throw SceneError(s.where("max") + ": the box's max is below its min in component " +
+                           std::to_string(k));
+        lo[k] -= tol, hi[k] += tol;
+      }
+      nodes = nodes_in_box(mesh, lo, hi);
+    } else if (how == "plane") {
+      nodes = nodes_on_plane(mesh, v3(s.vec3("point")), v3(s.vec3("normal")), tol);
+    } else {
+      if (s.string("nodes").empty())
+        throw SceneError(s.where("nodes") + ": select indices needs the node ids, e.g. \"0 4 7\"");
+      nodes = nodes_by_index(mesh, parse_node_list(s.string("nodes")));
+    }
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(fmt::format("{}: {}", s.where(), e.what()));
+  }
+  if (nodes.empty())
+    throw SceneError(fmt::format(
+        "{}: select {} finds no node of the barrier mesh ({} nodes) within tolerance {:g} m; "
+        "check its geometry or give a tolerance",
+        s.where(), how, mesh.num_nodes(), tol));
+  return nodes;
+}
+
+void supports(const scene::Node& barrier, ShellModel& model, std::vector<std::string>& notes) {
+  const auto list = barrier.list("supports");
+  const auto mesh = barrier.section("mesh");
+  if (list.empty()) {
+    if (mesh.string("type") != "half_disc")
+      throw SceneError(barrier.where("supports") +
+                       ": an imported barrier mesh needs supports (a list of {type: pinned or "
+                       "clamped, select: arc, box, plane or indices, ...})");
+    const double r = mesh.number("radius");
+    const auto c = mesh.vec3("center");
+    model.pin_nodes(nodes_on_arc(model.mesh(), v3(c), {1, 0, 0}, r, 1e-6 * r));
+    return;
+  }
+  const double tol = 1e-6 * bbox_diagonal(model.mesh());
+  for (const auto& s : list) {
+    const auto nodes = select_nodes(s, model.mesh(), tol);
+    const std::string type = s.string("type");
+    if (type == "pinned")
+      model.pin_nodes(nodes);
+    else
+      model.clamp_nodes(nodes);
+    notes.push_back(fmt::format("{}: {} on {} node(s) selected by {}", s.path(), type, nodes.size(),
+                                s.string("select")));
+  }
+}
+
+// The paper's stiffened top rim: elements whose three nodes lie within stiffened_height of the
+// mesh's highest node (for the half disc: of its free top edge).
+void stiffen_rim(const scene::Node& barrier, ShellModel& model) {
+  const double h = barrier.number("stiffened_height");
+  if (!(h > 0)) return;
+  const Mesh& m = model.mesh();
+  double top = -std::numeric_limits<double>::infinity();
+  for (const auto& p : m.nodes) top = std::max(top, p[2]);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double tol = 1e-6 * bbox_diagonal(m);
+  const auto rim = nodes_in_box(m, {-inf, -inf, top - h - tol}, {inf, inf, inf});
+  model.set_stiffness_factor(triangles_with_all_nodes_in(m, rim),
+                             barrier.number("stiffening_factor"));
+}
+
+void integrator(const scene::Node& b, SceneShell& out) {
+  const std::string name = b.string("integrator");
+  out.integrator = name == "implicit" ? Integrator::kImplicit
+                   : name == "static" ? Integrator::kStatic
+                                      : Integrator::kExplicit;
+  out.time_step = b.number("time_step");
+  out.mass_damping = b.number("mass_damping");
+  out.stiffness_damping = b.number("stiffness_damping");
+  out.load_steps = static_cast<int>(b.integer("load_steps"));
+  out.linear_solver = b.string("linear_solver") == "conjugate_gradient"
+                          ? LinearSolver::kConjugateGradient
+                          : LinearSolver::kDirectLdlt;
+  auto refuse = [&](const char* key, const char* why) {
+    if (b.has(key) && b.number(key) > 0)
+      throw SceneError(
+          fmt::format("{}: not used by barrier.integrator: {} ({})", b.where(key), name, why));
+  };
+  if (out.integrator == Integrator::kExplicit) {
+    refuse("stiffness_damping", "the explicit scheme has mass damping only; use implicit");
+    refuse("time_step", "the explicit step is the stable step, reported by the solver");
+  }
+  if (out.integrator == Integrator::kStatic) {
+    refuse("mass_damping", "a static solve has no dynamics");
+    refuse("stiffness_damping", "a static solve has no dynamics");
+    refuse("time_step", "a static solve has no time step");
+  }
+}
+
+}  // namespace
+
+std::vector<int> parse_node_list(const std::string& text) {
+  std::string t = text;
+  std::replace(t.begin(), t.end(), ',', ' ');
+  std::istringstream in(t);
+  std::vector<int> out;
+  for (std::string tok; in >> tok;) {
+    const auto dash = tok.find('-', 1);
+    try {
+      std::size_t used = 0;
+      const int a = std::stoi(tok.substr(0, dash), &used);
+      if (used != (dash == std::string::npos ? tok.size() : dash)) throw std::invalid_argument("");
+      int b = a;
+      if (dash != std::string::npos) {
+        b = std::stoi(tok.substr(dash + 1), &used);
+        if (used != tok.size() - dash - 1 || b < a) throw std::invalid_argument("");
+      }
+      for (int i = a; i <= b; ++i) out.push_back(i);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("node list: '" + tok +
+                                  "' is not a node id or an ascending range like 10-20");
+    }
+  }
+  return out;
+}
+
+SceneShell build_shell(const scene::Node& root, const std::string& scene_file) {
+  const auto barrier = root.section("barrier");
+  const auto m = barrier.section("mesh");
+  SceneShell out;
+  const std::string type = m.string("type");
+  Mesh mesh = type == "half_disc" ? half_disc(m) : imported(m, type, scene_file);
+  const ShellMaterial mat = material(barrier.section("material"), out.notes);
+  try {
+    out.model = std::make_unique<ShellModel>(std::move(mesh), mat);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(fmt::format("{}: the mesh cannot carry a shell: {}", m.where(), e.what()));
+  }
+  supports(barrier, *out.model, out.notes);
+  try {
+    stiffen_rim(barrier, *out.model);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(fmt::format("{}: {}", barrier.where("stiffening_factor"), e.what()));
+  }
+  out.model->set_gravity(v3(scene::gravity_vector(root)));
+  integrator(barrier, out);
+  return out;
+}
+
+}  // namespace dfb::shell
