@@ -281,7 +281,8 @@ class ShellSolver : public participant::Solver {
   void solve_or_throw(int load_steps, const std::string& what) {
     std::string why;
     if (!solve(load_steps, why))
-      throw SolverError(fmt::format("{}: {}", what, why), "shell static solve");
+      throw SolverError(fmt::format("{}: {} (barrier.load_steps = {})", what, why, load_steps),
+                        "shell static solve");
   }
 
   void fill_nodes(data::ContactNodes& out) const {
