@@ -21,6 +21,7 @@
 #include "common/log/log.hpp"
 #include "common/participant/solver.hpp"
 #include "common/scene/scene.hpp"
+#include "lbm_solver/driver/lbm_fields.hpp"
 #include "lbm_solver/driver/lbm_scene.hpp"
 #include "lbm_solver/physics/solver.hpp"
 
@@ -76,6 +77,8 @@ class LbmSolver : public participant::Solver {
       out.has_grain_loads = true;
       fill_loads(out.grain_loads);
     }
+    if (iv.write_fields && !output_dir_.empty())
+      write_fluid_fields(output_dir_, s, iv.window, iv.t_end());
   }
 
   participant::Diagnostics report() override {

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -85,6 +86,15 @@ inline int run(const std::vector<std::string>& argv, const std::string& log) {
 // Runs `orchestrator run SCENE --out DIR --quiet`; returns the exit code.
 inline int orchestrate(const std::string& scene, const std::string& out) {
   return run({bin("orchestrator"), "run", scene, "--out", out, "--quiet"}, out + ".log");
+}
+
+// Every file under `dir`, by path relative to it, with its bytes.
+inline std::map<std::string, std::string> files_under(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file())
+      out[std::filesystem::relative(e.path(), dir).string()] = read_file(e.path().string());
+  return out;
 }
 
 inline nlohmann::json report(const std::string& out) {

@@ -159,14 +159,6 @@ TEST_F(Finished, SolverKilledMidRunThenResumed) {
   EXPECT_EQ(read_file(out + "/series.h5"), straight_);
 }
 
-// Every file under `dir`, by path relative to it, with its bytes.
-std::map<std::string, std::string> files_under(const std::string& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = read_file(e.path());
-  return out;
-}
-
 // The real solvers (DEM grains against the flexible shell barrier, contact springs active at
 // the checkpoint): resuming from a checkpoint taken mid-impact recomputes the rest of the run
 // identically, byte for byte, time series and field files alike.

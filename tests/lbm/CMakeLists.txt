@@ -7,3 +7,11 @@ dfb_add_gtest(lbm_verification_tests SOURCES test_poiseuille.cpp test_bingham.cp
               test_settling.cpp
               LIBS dfb_lbm_physics LABELS verification TIMEOUT 300)
 dfb_add_gtest(lbm_driver_tests SOURCES test_driver.cpp LIBS dfb_lbm_driver LABELS unit TIMEOUT 120)
+# The shipped dam break, run standalone and checked from its HDF5 outputs with h5py: mass,
+# rest, and the deposit's slope against the yield stress (lubrication theory).
+add_test(NAME lbm_DamBreakScene.DepositIsHeldByTheYieldStress
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_dam_break.py
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/lbm_solver ${PROJECT_SOURCE_DIR}/scenes/dam_break.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/dam_break_run)
+set_tests_properties(lbm_DamBreakScene.DepositIsHeldByTheYieldStress PROPERTIES LABELS verification
+                     TIMEOUT 300)
