@@ -476,28 +476,6 @@ class Run {
 
 }  // namespace
 
-int resume_run(RunOptions options) {
-  install_signal_handlers();
-  const std::string run_file = options.resume_dir + "/run.json";
-  std::ifstream in(run_file);
-  if (!in) {
-    log::error(run_file + ": missing; is " + options.resume_dir + " a run directory?");
-    return 2;
-  }
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-    options.scene_file = j.at("scene").get<std::string>();
-    options.duration = j.value("duration", -1.0);
-    if (options.checkpoint_every < 0) options.checkpoint_every = j.value("checkpoint_every", -1L);
-    if (options.checkpoint_wall < 0) options.checkpoint_wall = j.value("checkpoint_wall", -1.0);
-  } catch (const nlohmann::json::exception& e) {
-    log::error(run_file + ": unreadable: " + e.what());
-    return 2;
-  }
-  return run_scene(options);
-}
-
 int run_scene(const RunOptions& options) {
   install_signal_handlers();
   std::optional<scene::Scene> scene;
