@@ -24,6 +24,7 @@ target_include_directories(dfb_shell_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dfb_shell_physics PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen dfb_warnings)
 
 # The program: the participant adapter (driver/) around the physics library.
-add_executable(shell_solver driver/main.cpp driver/shell_adapter.cpp driver/shell_scene.cpp)
+add_executable(shell_solver driver/main.cpp driver/shell_adapter.cpp driver/shell_scene.cpp
+                            driver/shell_fields.cpp)
 target_link_libraries(shell_solver PRIVATE dfb_shell_physics dfb_participant dfb_scene dfb_io
                                            dfb_warnings)

@@ -10,7 +10,8 @@ target_link_libraries(dfb_substitute_geometry PUBLIC dfb_common_base PRIVATE dfb
 # Substitutes: real executables speaking the protocol, to stand in for a solver.
 add_executable(rigid_barrier rigid_barrier.cpp)
 target_link_libraries(rigid_barrier PRIVATE dfb_participant dfb_substitute_options
-                                            dfb_substitute_geometry dfb_scene dfb_io dfb_warnings)
+                                            dfb_substitute_geometry dfb_shell_physics dfb_scene
+                                            dfb_io dfb_warnings)
 
 add_executable(prescribed_grains prescribed_grains.cpp)
 target_link_libraries(prescribed_grains PRIVATE dfb_participant dfb_substitute_options dfb_scene

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "common/error/error.hpp"
 
@@ -31,11 +32,39 @@ data::ContactNodes half_disc(const std::array<double, 3>& c, double radius, doub
   return n;
 }
 
+data::ContactNodes mesh_nodes(const std::vector<double>& xyz,
+                              const std::vector<std::array<std::size_t, 3>>& triangles) {
+  data::ContactNodes n;
+  const std::size_t count = xyz.size() / 3;
+  n.resize(count);
+  n.position = xyz;
+  for (std::size_t i = 0; i < count; ++i) n.id[i] = i + 1;
+  std::vector<double> sum(xyz.size(), 0.0);
+  for (const auto& t : triangles) {
+    const double* a = &xyz[3 * t[0]];
+    const double* b = &xyz[3 * t[1]];
+    const double* c = &xyz[3 * t[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double cr[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                          u[0] * w[1] - u[1] * w[0]};
+    for (std::size_t i : t)
+      for (int d = 0; d < 3; ++d) sum[3 * i + d] += cr[d];  // area-weighted (|cr| = 2 area)
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const double* v = &sum[3 * i];
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int d = 0; d < 3; ++d) n.normal[3 * i + d] = len > 0 ? v[d] / len : (d == 0 ? -1 : 0);
+    for (int d = 0; d < 3; ++d) n.velocity[3 * i + d] = 0.0;
+  }
+  return n;
+}
+
 data::ContactNodes obj_nodes(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SceneError(fmt::format("{}: cannot open the OBJ file", path));
-  data::ContactNodes n;
-  std::vector<double> normal_sum;
+  std::vector<double> xyz;
+  std::vector<std::array<std::size_t, 3>> triangles;
   int line_no = 0;
   for (std::string line; std::getline(in, line);) {
     ++line_no;
@@ -47,41 +76,21 @@ data::ContactNodes obj_nodes(const std::string& path) {
       if (!(words >> x >> y >> z))
         throw SceneError(
             fmt::format("{}:{}: a vertex needs three numbers: '{}'", path, line_no, line));
-      n.id.push_back(n.id.size() + 1);
-      n.position.insert(n.position.end(), {x, y, z});
+      xyz.insert(xyz.end(), {x, y, z});
     } else if (tag == "f") {
       std::vector<std::size_t> v;
       for (std::string w; words >> w;) {
         long idx = std::stol(w.substr(0, w.find('/')));
-        if (idx < 1 || static_cast<std::size_t>(idx) > n.id.size())
+        if (idx < 1 || static_cast<std::size_t>(idx) > xyz.size() / 3)
           throw SceneError(fmt::format("{}:{}: face refers to vertex {} of {}", path, line_no, idx,
-                                       n.id.size()));
+                                       xyz.size() / 3));
         v.push_back(static_cast<std::size_t>(idx - 1));
       }
-      normal_sum.resize(n.position.size(), 0.0);
-      for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-        const double* a = &n.position[3 * v[0]];
-        const double* b = &n.position[3 * v[k]];
-        const double* c = &n.position[3 * v[k + 1]];
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        const double cr[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-                              u[0] * w[1] - u[1] * w[0]};
-        for (std::size_t i : {v[0], v[k], v[k + 1]})
-          for (int d = 0; d < 3; ++d) normal_sum[3 * i + d] += cr[d];
-      }
+      for (std::size_t k = 1; k + 1 < v.size(); ++k) triangles.push_back({v[0], v[k], v[k + 1]});
     }
   }
-  if (n.id.empty()) throw SceneError(fmt::format("{}: no vertices ('v x y z' lines)", path));
-  normal_sum.resize(n.position.size(), 0.0);
-  n.velocity.assign(n.position.size(), 0.0);
-  n.normal.resize(n.position.size());
-  for (std::size_t i = 0; i < n.id.size(); ++i) {
-    const double* s = &normal_sum[3 * i];
-    const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-    for (int d = 0; d < 3; ++d) n.normal[3 * i + d] = len > 0 ? s[d] / len : (d == 0 ? -1 : 0);
-  }
-  return n;
+  if (xyz.empty()) throw SceneError(fmt::format("{}: no vertices ('v x y z' lines)", path));
+  return mesh_nodes(xyz, triangles);
 }
 
 }  // namespace dfb::substitutes

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "common/data/bulk.hpp"
 
@@ -18,5 +19,10 @@ data::ContactNodes half_disc(const std::array<double, 3>& center, double radius,
 // vertex normals from its faces ("f a b c ...", fan-triangulated). Throws SceneError naming the
 // file and line of a malformed line.
 data::ContactNodes obj_nodes(const std::string& path);
+
+// Nodes of a triangle mesh (3 coordinates per node), ids 1, 2, 3, ..., with area-weighted unit
+// vertex normals (-x for a node no triangle touches).
+data::ContactNodes mesh_nodes(const std::vector<double>& xyz,
+                              const std::vector<std::array<std::size_t, 3>>& triangles);
 
 }  // namespace dfb::substitutes

@@ -1,5 +1,5 @@
 // rigid_barrier: a substitute for the shell role. Its contact points (the barrier section's
-// generated half disc, or the vertices of an OBJ mesh) never move; it reports the loads they
+// generated half disc, or the nodes of an OBJ or Gmsh mesh) never move; it reports the loads they
 // receive: total force, the largest nodal force, how many nodes are loaded, and the impulse.
 #include <cmath>
 #include <filesystem>
@@ -7,14 +7,32 @@
 
 #include "common/error/error.hpp"
 #include "common/io/state_file.hpp"
+#include "common/log/log.hpp"
 #include "common/participant/main.hpp"
 #include "common/participant/solver.hpp"
 #include "common/scene/scene.hpp"
+#include "shell_solver/physics/mesh.hpp"
 #include "substitutes/geometry.hpp"
 #include "substitutes/options.hpp"
 
 namespace {
 using namespace dfb;
+
+// The nodes of a Gmsh mesh, read as shell_solver reads it (same nodes, same order).
+data::ContactNodes gmsh_nodes(const std::string& path, const std::string& where) {
+  shell::Mesh m;
+  try {
+    m = shell::read_gmsh_file(path);
+  } catch (const std::exception& e) {
+    throw SceneError(where + ": " + e.what());
+  }
+  std::vector<double> xyz;
+  for (const auto& p : m.nodes) xyz.insert(xyz.end(), p.begin(), p.end());
+  std::vector<std::array<std::size_t, 3>> tris;
+  for (const auto& t : m.triangles)
+    tris.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  return substitutes::mesh_nodes(xyz, tris);
+}
 
 class RigidBarrier : public participant::Solver {
  public:
@@ -30,12 +48,16 @@ class RigidBarrier : public participant::Solver {
       nodes_ = substitutes::half_disc(mesh.vec3("center"), mesh.number("radius"),
                                       mesh.number("spacing"));
     } else {
+      const std::string type = mesh.string("type");
       std::filesystem::path file = mesh.string("file");
       if (file.empty())
-        throw SceneError(mesh.where("file") + ": an OBJ file is needed for type obj");
+        throw SceneError(mesh.where("file") + ": a mesh file is needed for type " + type);
       if (file.is_relative()) file = std::filesystem::path(ctx.scene.file()).parent_path() / file;
-      nodes_ = substitutes::obj_nodes(file.string());
+      nodes_ = type == "gmsh" ? gmsh_nodes(file.string(), mesh.where("file"))
+                              : substitutes::obj_nodes(file.string());
     }
+    log::info("rigid_barrier: " + std::to_string(nodes_.size()) + " contact points (" +
+              mesh.string("type") + ")");
     initial.has_nodes = true;
     initial.nodes = nodes_;
     // A rigid body has no stability limit of its own: one step per interval is exact.

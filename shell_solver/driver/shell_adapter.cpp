@@ -15,6 +15,7 @@
 #include "common/log/log.hpp"
 #include "common/participant/solver.hpp"
 #include "common/scene/scene.hpp"
+#include "shell_solver/driver/shell_fields.hpp"
 #include "shell_solver/driver/shell_scene.hpp"
 #include "shell_solver/physics/explicit_solver.hpp"
 #include "shell_solver/physics/implicit_solver.hpp"
@@ -45,6 +46,7 @@ class ShellSolver : public participant::Solver {
                                   data::Payload& initial) override {
     auto root = ctx.scene.root();
     sc_ = build_shell(root, ctx.scene.file());
+    output_dir_ = ctx.output_dir;
     for (const auto& note : sc_.notes) log::info(note);
     state_ = ShellState::zeros(model().num_nodes());
     const double duration = root.section("run").number("duration");
@@ -90,6 +92,8 @@ class ShellSolver : public participant::Solver {
     }
     out.has_nodes = true;
     fill_nodes(out.nodes);
+    if (iv.write_fields && iv.exchange + 1 == iv.exchanges && !output_dir_.empty())
+      write_barrier_fields(output_dir_, model(), state_, iv.window, iv.t_end());
   }
 
   participant::Diagnostics report() override {
@@ -299,6 +303,7 @@ class ShellSolver : public participant::Solver {
   }
 
   SceneShell sc_;
+  std::string output_dir_;  // the run directory; fields go to its fields/ (none if empty)
   ShellState state_;
   TimeStepLimit limit_;
   participant::TimeStep stable_;

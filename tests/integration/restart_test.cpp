@@ -183,13 +183,16 @@ TEST(Restart, DemAndShellResumeBitIdentical) {
       << "no impact before the end: the test would prove nothing";
   const auto fields = files_under(out + "/fields");
   ASSERT_TRUE(fields.contains("grains.xdmf"));
-  ASSERT_EQ(fields.size(), 1u + 11u) << "the index, a frame every 0.0095 s (10) and the last";
+  ASSERT_TRUE(fields.contains("barrier.xdmf"));
+  ASSERT_EQ(fields.size(), 2 * (1u + 11u))
+      << "per solver: the index, a frame every 0.0095 s (10) and the last";
   // Keep only the checkpoint of window 900 (mid-impact) and resume from it, with the frames
   // after it gone so that the resumed run must write them again.
   for (const auto& e : fs::directory_iterator(out + "/checkpoints"))
     if (e.path().filename() != "w000000000900") fs::remove_all(e.path());
-  for (const auto& e : fs::directory_iterator(out + "/fields/grains"))
-    if (e.path().filename().string() >= "grains_00000900.h5") fs::remove(e.path());
+  for (const std::string name : {"grains", "barrier"})
+    for (const auto& e : fs::directory_iterator(out + "/fields/" + name))
+      if (e.path().filename().string() >= name + "_00000900.h5") fs::remove(e.path());
   ASSERT_EQ(run({bin("orchestrator"), "resume", out, "--quiet"}, dir + "/resume.log"), 0)
       << read_file(dir + "/resume.log");
   EXPECT_EQ(report(out)["resumed_from_window"].get<int>(), 900);

@@ -38,6 +38,25 @@ TEST(Substitutes, RigidBarrierReceivesTheHertzImpulse) {
               got / exact - 1);
 }
 
+// The rigid substitute reads a Gmsh barrier as shell_solver does (it used to read every
+// non-half-disc mesh as OBJ): the plate's 81 nodes, from .msh as from .obj.
+TEST(Substitutes, RigidBarrierReadsGmshAndObjMeshes) {
+  for (const std::string mesh : {"{type: obj, file: shell_driver_plate_8x8.obj}",
+                                 "{type: gmsh, file: shell_driver_plate_8x8.msh}"}) {
+    std::string dir = fresh_dir("rigid-mesh");
+    std::string scene = scene_variant("substitutes_single_contact.yaml", dir + "/s.yaml",
+                                      {{"{type: obj, file: single_vertex.obj}", mesh}});
+    // The copy lives in a fresh folder: point the mesh file at the test scenes' folder.
+    std::string text = read_file(scene);
+    const auto at = text.find("file: ") + 6;
+    text.insert(at, std::string(DFB_SCENES_DIR) + "/");
+    std::ofstream(scene) << text;
+    ASSERT_EQ(run({bin("rigid_barrier"), "run", scene, "--out", dir + "/out"}, dir + "/log"), 0)
+        << read_file(dir + "/log");
+    EXPECT_THAT(read_file(dir + "/log"), HasSubstr("81 contact points")) << mesh;
+  }
+}
+
 TEST(Substitutes, StandaloneRunOfOneProgram) {
   std::string out = fresh_dir("standalone");
   ASSERT_EQ(run({bin("rigid_barrier"), "run", scene_path("substitutes_single_contact.yaml"),

@@ -10,3 +10,10 @@ dfb_add_gtest(test_shell_verification
   LIBS dfb_shell_physics
   LABELS verification
   TIMEOUT 300)
+# The barrier's field frame read with h5py: energy densities x areas = the series' energies.
+add_test(NAME shell_BarrierFields.EnergyDensityIntegratesToTheSeriesEnergy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_barrier_fields.py
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/orchestrator ${PROJECT_SOURCE_DIR}/scenes/demo.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/barrier_fields_run)
+set_tests_properties(shell_BarrierFields.EnergyDensityIntegratesToTheSeriesEnergy PROPERTIES
+                     LABELS verification TIMEOUT 300)
