@@ -72,7 +72,10 @@ class LbmSolver : public participant::Solver {
                         "advance");
     if (in.has_grains) set_grains(in.grains);
     s.advance(static_cast<int>(iv.steps));
-    if (auto d = s.check(limits_)) throw SolverError(d->message, d->criterion);
+    // One pass over the lattice per window: the divergence check and the figures for report().
+    Inspection look = s.inspect(limits_);
+    if (look.divergence) throw SolverError(look.divergence->message, look.divergence->criterion);
+    last_ = look.diagnostics;
     if (with_grains_) {
       out.has_grain_loads = true;
       fill_loads(out.grain_loads);
@@ -83,7 +86,8 @@ class LbmSolver : public participant::Solver {
 
   participant::Diagnostics report() override {
     const Lattice& s = *solver_;
-    const Diagnostics d = s.diagnostics();
+    if (!last_) last_ = s.diagnostics();  // before the first window
+    const Diagnostics& d = *last_;
     const double ref = s.units().mass_to_si(s.reference_mass());
     const double v = s.units().dx() / s.units().dt();
     std::map<std::string, double> f = {{"fluid_mass", d.fluid_mass},
@@ -157,6 +161,7 @@ class LbmSolver : public participant::Solver {
       std::copy(flag.begin(), flag.end(), reinterpret_cast<char*>(st.flag.data()));
       std::copy(tag.begin(), tag.end(), reinterpret_cast<char*>(st.wall_tag.data()));
       solver_->restore(st);
+      last_.reset();
     } catch (const std::exception& e) {
       throw SolverError(std::string("unusable LBM checkpoint: ") + e.what(), file);
     }
@@ -224,6 +229,7 @@ class LbmSolver : public participant::Solver {
   }
 
   std::optional<Lattice> solver_;
+  std::optional<Diagnostics> last_;  // of the last window (inspect), for report()
   participant::TimeStep step_;
   DivergenceLimits limits_;
   Vec3 gravity_;

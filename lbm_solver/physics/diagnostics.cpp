@@ -1,6 +1,8 @@
 #include "lbm_solver/physics/diagnostics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace dfb::lbm {
@@ -43,52 +45,31 @@ double lattice_mass(const State& s) {
   return mass;
 }
 
-Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& un) {
-  Diagnostics d;
+Inspection inspect(const State& s, const LatticeModel& m, const Units& un, double reference_mass,
+                   const DivergenceLimits& lim) {
+  Inspection out;
+  Diagnostics& d = out.diagnostics;
   d.step = s.step;
-  double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax = 0;
-  for (std::size_t i = 0; i < s.grid.cells(); ++i) {
-    if (!fluid(s.flag[i])) continue;
-    const CellMoments c = cell_moments(s, m, i);
-    const double cm = cell_mass(s, i);
-    mass += cm;
-    const double u2 = c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2];
-    for (int a = 0; a < 3; ++a) p[a] += cm * c.u[a];
-    ke += 0.5 * cm * u2;
-    umax = std::max(umax, std::sqrt(u2));
-    (s.flag[i] == Cell::kLiquid ? d.liquid_cells : d.interface_cells) += 1;
-  }
-  d.fluid_mass = un.mass_to_si(mass);
-  const double vs = un.dx() / un.dt();
-  d.momentum = {un.mass_to_si(p[0]) * vs, un.mass_to_si(p[1]) * vs, un.mass_to_si(p[2]) * vs};
-  d.kinetic_energy = un.mass_to_si(ke) * vs * vs;
-  d.max_lattice_speed = umax;
-  d.outflow_mass = un.mass_to_si(s.outflow_mass);
-  d.clamp_low = s.clamp_low;
-  d.clamp_high = s.clamp_high;
-  return d;
-}
-
-std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m,
-                                           double reference_mass, const DivergenceLimits& lim) {
   const Grid& g = s.grid;
   const std::size_t n = g.cells();
   auto report = [&](const std::string& crit, std::size_t i, const std::string& detail) {
-    Divergence d;
-    d.criterion = crit;
-    d.step = s.step;
+    Divergence v;
+    v.criterion = crit;
+    v.step = s.step;
     if (i < n) {
-      d.x = int(i % g.nx);
-      d.y = int((i / g.nx) % g.ny);
-      d.z = int(i / (std::size_t(g.nx) * g.ny));
+      v.x = int(i % g.nx);
+      v.y = int((i / g.nx) % g.ny);
+      v.z = int(i / (std::size_t(g.nx) * g.ny));
     }
     std::ostringstream os;
     os << "LBM divergence at step " << s.step << ": " << crit;
-    if (i < n) os << " in cell (" << d.x << ", " << d.y << ", " << d.z << ")";
+    if (i < n) os << " in cell (" << v.x << ", " << v.y << ", " << v.z << ")";
     os << ": " << detail;
-    d.message = os.str();
-    return d;
+    v.message = os.str();
+    out.divergence = v;
+    return out;
   };
+  double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!fluid(s.flag[i])) continue;
     for (int q = 0; q < kQ; ++q)
@@ -100,22 +81,49 @@ std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m
       os << "density " << c.rho << " <= 0";
       return report("negative density", i, os.str());
     }
-    const double sp = std::sqrt(c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2]);
+    const double u2 = c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2];
+    const double sp = std::sqrt(u2);
     if (sp > lim.max_lattice_speed) {
       std::ostringstream os;
       os << "lattice speed " << sp << " above the bound " << lim.max_lattice_speed
          << " (reduce dt or the inflow speed)";
       return report("lattice speed", i, os.str());
     }
+    const double cm = s.flag[i] == Cell::kInterface ? s.mass[i] : c.rho;
+    mass += cm;
+    for (int a = 0; a < 3; ++a) p[a] += cm * c.u[a];
+    ke += 0.5 * cm * u2;
+    umax = std::max(umax, sp);
+    (s.flag[i] == Cell::kLiquid ? d.liquid_cells : d.interface_cells) += 1;
   }
-  const double mass = lattice_mass(s) + s.outflow_mass;
-  const double drift = std::abs(mass - reference_mass) / std::max(reference_mass, 1e-300);
+  d.fluid_mass = un.mass_to_si(mass);
+  const double vs = un.dx() / un.dt();
+  d.momentum = {un.mass_to_si(p[0]) * vs, un.mass_to_si(p[1]) * vs, un.mass_to_si(p[2]) * vs};
+  d.kinetic_energy = un.mass_to_si(ke) * vs * vs;
+  d.max_lattice_speed = umax;
+  d.outflow_mass = un.mass_to_si(s.outflow_mass);
+  d.clamp_low = s.clamp_low;
+  d.clamp_high = s.clamp_high;
+  const double total = mass + s.outflow_mass;
+  const double drift = std::abs(total - reference_mass) / std::max(reference_mass, 1e-300);
   if (drift > lim.max_relative_mass_drift) {
     std::ostringstream os;
     os << "relative mass drift " << drift << " above " << lim.max_relative_mass_drift;
     return report("mass drift", n, os.str());
   }
-  return std::nullopt;
+  return out;
+}
+
+Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& un) {
+  DivergenceLimits none;
+  none.max_lattice_speed = std::numeric_limits<double>::infinity();
+  none.max_relative_mass_drift = std::numeric_limits<double>::infinity();
+  return inspect(s, m, un, lattice_mass(s) + s.outflow_mass, none).diagnostics;
+}
+
+std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m,
+                                           double reference_mass, const DivergenceLimits& lim) {
+  return inspect(s, m, Units(1, 1, 1), reference_mass, lim).divergence;
 }
 
 }  // namespace dfb::lbm

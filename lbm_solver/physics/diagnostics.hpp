@@ -42,6 +42,15 @@ struct Divergence {
 std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m,
                                            double reference_mass, const DivergenceLimits& lim);
 
+// Both in one pass over the lattice (what a driver calls after every window): the figures, and
+// the first divergence in cell order (the figures are then incomplete).
+struct Inspection {
+  Diagnostics diagnostics;
+  std::optional<Divergence> divergence;
+};
+Inspection inspect(const State& s, const LatticeModel& m, const Units& u, double reference_mass,
+                   const DivergenceLimits& lim);
+
 // Lattice fluid mass: density of liquid cells plus tracked mass of interface cells.
 double lattice_mass(const State& s);
 

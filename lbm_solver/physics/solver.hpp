@@ -46,6 +46,10 @@ class Solver {
 
   Diagnostics diagnostics() const { return diagnose(state_, model_, units_); }
   std::optional<Divergence> check(const DivergenceLimits& lim = {}) const;
+  // diagnostics() and check() in one pass (the drivers' per-window call).
+  Inspection inspect(const DivergenceLimits& lim = {}) const {
+    return lbm::inspect(state_, model_, units_, reference_mass_, lim);
+  }
   double reference_mass() const { return reference_mass_; }
 
  private:
