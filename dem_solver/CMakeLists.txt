@@ -18,5 +18,5 @@ target_link_libraries(dfb_dem_physics PUBLIC OpenMP::OpenMP_CXX PRIVATE dfb_warn
 
 # The program: protocol participant and standalone runner.
 add_executable(dem_solver driver/main.cpp driver/dem_adapter.cpp driver/dem_scene.cpp)
-target_link_libraries(dem_solver PRIVATE dfb_dem_physics dfb_participant dfb_scene dfb_io
+target_link_libraries(dem_solver PRIVATE dfb_dem_physics dfb_participant dfb_scene dfb_io dfb_geometry
                                          dfb_warnings)

@@ -28,7 +28,7 @@ endif()
 # The driver (scene -> model, the participant adapter, field output) and the program: protocol
 # participant and standalone runner.
 add_library(dfb_lbm_driver STATIC driver/lbm_adapter.cpp driver/lbm_scene.cpp driver/lbm_fields.cpp)
-target_link_libraries(dfb_lbm_driver PUBLIC dfb_lbm_physics dfb_participant dfb_scene dfb_io
+target_link_libraries(dfb_lbm_driver PUBLIC dfb_lbm_physics dfb_participant dfb_scene dfb_io dfb_geometry
                                      PRIVATE dfb_warnings)
 add_executable(lbm_solver driver/main.cpp)
 target_link_libraries(lbm_solver PRIVATE dfb_lbm_driver dfb_warnings)

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -96,6 +97,12 @@ const Key& declared(const std::string& schema_path, Type type) {
 
 bool Node::has(const std::string& key) const {
   return yaml_ && yaml_->IsMap() && (*yaml_)[key].IsDefined() && !(*yaml_)[key].IsNull();
+}
+
+std::string Node::file_path(const std::string& key) const {
+  std::filesystem::path p = string(key);
+  if (p.empty() || p.is_absolute()) return p.string();
+  return (std::filesystem::path(data_->file).parent_path() / p).string();
 }
 
 std::string Node::where(const std::string& key) const {

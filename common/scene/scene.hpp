@@ -28,6 +28,8 @@ class Node {
   std::int64_t integer(const std::string& key) const;
   bool boolean(const std::string& key) const;
   std::string string(const std::string& key) const;  // also for choice keys
+  // A string key naming a file: relative paths are taken from the scene file's folder.
+  std::string file_path(const std::string& key) const;
   std::array<double, 3> vec3(const std::string& key) const;
   Node section(const std::string& key) const;  // an absent section gives defaults
   std::vector<Node> list(const std::string& key) const;

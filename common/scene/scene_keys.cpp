@@ -193,7 +193,11 @@ void declare_walls(Builder& b) {
   b.list("walls",
          "Rigid walls of the channel: contact surfaces for the grains and, voxelized on the "
          "lattice, no-slip walls for the fluid.");
-  b.choice("walls[].type", std::nullopt, {"plane", "box", "cylinder"}, "Kind of wall.");
+  b.choice("walls[].type", std::nullopt, {"plane", "box", "cylinder", "mesh"}, "Kind of wall.");
+  b.str("walls[].file", "",
+        "Triangle mesh (type mesh): an OBJ or STL (ASCII or binary) file, relative to the scene "
+        "file's folder. Grains touch its surface from either side; for the fluid it must be "
+        "closed (it encloses the solid, which is voxelized).");
   b.vec3("walls[].point", "m", "[0, 0, 0]", "A point of the plane, or of the cylinder's axis.");
   b.vec3("walls[].normal", "", "[0, 0, 1]", "Plane normal, pointing to the side grains live on.");
   b.vec3("walls[].min", "m", "[0, 0, 0]", "Lower corner (box).");

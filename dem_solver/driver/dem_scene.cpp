@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/error/error.hpp"
+#include "common/geometry/triangle_mesh.hpp"
 #include "common/scene/scene.hpp"
 #include "dem_solver/physics/generate.hpp"
 #include "dem_solver/physics/restitution.hpp"
@@ -18,6 +19,20 @@ Vec3 v3(const std::array<double, 3>& a) {
 
 Wall make_wall(const scene::Node& w) {
   const std::string type = w.string("type");
+  if (type == "mesh") {
+    if (w.string("file").empty())
+      throw SceneError(w.where("file") + ": a mesh wall needs an OBJ or STL file");
+    geometry::TriangleMesh m;
+    try {
+      m = geometry::read_triangle_mesh(w.file_path("file"));
+    } catch (const std::runtime_error& e) {
+      throw SceneError(w.where("file") + ": " + e.what());
+    }
+    TriMesh t;
+    for (const auto& v : m.vertices) t.vertices.push_back({v[0], v[1], v[2]});
+    t.triangles = m.triangles;
+    return t;
+  }
   if (type == "plane") return Plane{v3(w.vec3("point")), v3(w.vec3("normal"))};
   if (type == "box") return Box{v3(w.vec3("min")), v3(w.vec3("max")), w.boolean("inside")};
   return Cylinder{v3(w.vec3("point")), v3(w.vec3("axis")), w.number("radius"),

@@ -7,8 +7,10 @@
 #include <stdexcept>
 
 #include "common/error/error.hpp"
+#include "common/geometry/triangle_mesh.hpp"
 #include "common/scene/scene.hpp"
 #include "lbm_solver/physics/geometry.hpp"
+#include "lbm_solver/physics/mesh.hpp"
 
 namespace dfb::lbm {
 namespace {
@@ -24,6 +26,31 @@ double dot(const Vec3& a, const Vec3& b) {
 // The solid side of one of the scene's walls, as the DEM sees it (dem_solver/physics/walls):
 // grains live on the normal side of a plane, inside a box or cylinder with inside: true, and a
 // cut cylinder only exists where (p - point) . cut_normal <= 0 (the half pipe).
+// A closed triangle mesh: the cells whose centres it encloses.
+void mark_mesh_wall(State& st, const scene::Node& w) {
+  if (w.string("file").empty())
+    throw SceneError(w.where("file") + ": a mesh wall needs an OBJ or STL file");
+  geometry::TriangleMesh m;
+  try {
+    m = geometry::read_triangle_mesh(w.file_path("file"));
+  } catch (const std::runtime_error& e) {
+    throw SceneError(w.where("file") + ": " + e.what());
+  }
+  if (!geometry::is_closed(m))
+    throw SceneError(w.where("file") +
+                     ": the mesh is not closed (an edge is not shared by exactly two "
+                     "triangles); the fluid needs the closed surface of the solid");
+  std::vector<Triangle> tris;
+  for (const auto& t : m.triangles) {
+    auto p = [&](int k) {
+      const auto& v = m.vertices[t[k]];
+      return Vec3{v[0], v[1], v[2]};
+    };
+    tris.push_back({p(0), p(1), p(2)});
+  }
+  mark_mesh_walls(st, tris);
+}
+
 Region solid_of_wall(const scene::Node& w) {
   const std::string type = w.string("type");
   if (type == "plane") {
@@ -160,7 +187,12 @@ SceneFluid build_fluid(const scene::Node& root) {
   out.notes.push_back(fmt::format("lattice {} x {} x {} = {} cells of {} m (~{:.2f} GiB)", grid.nx,
                                   grid.ny, grid.nz, grid.cells(), dx,
                                   grid.cells() * 330.0 / (1 << 30)));
-  for (const auto& w : root.list("walls")) mark_walls(st, solid_of_wall(w));
+  for (const auto& w : root.list("walls")) {
+    if (w.string("type") == "mesh")
+      mark_mesh_wall(st, w);
+    else
+      mark_walls(st, solid_of_wall(w));
+  }
   for (const auto& o : fluid.list("outflow")) {
     const Vec3 lo = v3(o.vec3("min")), hi = v3(o.vec3("max"));
     mark_outflow(st, box_region(lo, hi));

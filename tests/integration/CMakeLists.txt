@@ -1,7 +1,7 @@
 # Integration tests: real processes over real sockets. A test and its scenes share names.
 dfb_add_gtest(integration_tests SOURCES coupling_convergence_test.cpp lifecycle_test.cpp substitutes_test.cpp
                       shell_driver_test.cpp
-                      restart_test.cpp wet_restart_test.cpp replay_test.cpp security_test.cpp
+                      restart_test.cpp wet_restart_test.cpp walls_test.cpp replay_test.cpp security_test.cpp
               LIBS nlohmann_json::nlohmann_json PkgConfig::ZMQ dfb_io dfb_proto LABELS integration
               TIMEOUT 120)
 target_include_directories(integration_tests PRIVATE ${PROJECT_SOURCE_DIR})

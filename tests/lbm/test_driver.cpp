@@ -2,8 +2,11 @@
 // name the key) and the loads it returns to the DEM (buoyancy from the weight correction).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "common/data/bulk.hpp"
 #include "common/error/error.hpp"
@@ -75,6 +78,46 @@ TEST(lbm_Driver, TooLowViscosityIsRefusedWithTheStepThatCausedIt) {
     EXPECT_THAT(e.what(), HasSubstr("fluid.rheology"));
     EXPECT_THAT(e.what(), HasSubstr("set by lattice Mach"));
   }
+}
+
+// A closed OBJ mesh of a cube marks exactly the cells a solid box wall of the same extent
+// marks (cell centres inside), through the scene's walls list.
+TEST(lbm_Driver, MeshWallMarksTheSameCellsAsTheBoxItDescribes) {
+  const std::string obj =
+      (std::filesystem::temp_directory_path() / ("dfb-cube-" + std::to_string(::getpid()) + ".obj"))
+          .string();
+  {
+    std::ofstream o(obj);
+    const double lo = 0.31, hi = 0.69;  // not on cell faces (0.05 m apart)
+    for (int k = 0; k < 8; ++k)
+      o << "v " << (k & 1 ? hi : lo) << " " << (k & 2 ? hi : lo) << " " << (k & 4 ? hi : lo)
+        << "\n";
+    // 12 triangles, corners numbered by bits (x, y, z).
+    o << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  }
+  auto flags = [](const std::string& walls) {
+    auto scene = scene::Scene::from_text(pool_scene() + walls, "pool.yaml");
+    return lbm::build_fluid(scene.root()).state.flag;
+  };
+  const auto box = flags(
+      "walls: [{type: box, min: [0.31, 0.31, 0.31], max: [0.69, 0.69, 0.69], "
+      "inside: false}]\n");
+  const auto mesh = flags("walls: [{type: mesh, file: " + obj + "}]\n");
+  int solid = 0;
+  for (auto c : mesh) solid += c == lbm::Cell::kWall;
+  EXPECT_EQ(solid, 8 * 8 * 8);  // centres 0.325 .. 0.675
+  EXPECT_TRUE(mesh == box);
+  // An open mesh (one triangle) encloses nothing: refused, naming the key.
+  std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(obj) << text;
+  try {
+    flags("walls: [{type: mesh, file: " + obj + "}]\n");
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("walls[0].file"));
+    EXPECT_THAT(e.what(), HasSubstr("the mesh is not closed"));
+  }
+  std::filesystem::remove(obj);
 }
 
 // A grain held at rest in the still pool: the returned load is the buoyancy rho_f V g upwards,
