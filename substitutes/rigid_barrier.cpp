@@ -49,12 +49,10 @@ class RigidBarrier : public participant::Solver {
                                       mesh.number("spacing"));
     } else {
       const std::string type = mesh.string("type");
-      std::filesystem::path file = mesh.string("file");
-      if (file.empty())
+      if (mesh.string("file").empty())
         throw SceneError(mesh.where("file") + ": a mesh file is needed for type " + type);
-      if (file.is_relative()) file = std::filesystem::path(ctx.scene.file()).parent_path() / file;
-      nodes_ = type == "gmsh" ? gmsh_nodes(file.string(), mesh.where("file"))
-                              : substitutes::obj_nodes(file.string());
+      const std::string file = mesh.file_path("file");
+      nodes_ = type == "gmsh" ? gmsh_nodes(file, mesh.where("file")) : substitutes::obj_nodes(file);
     }
     log::info("rigid_barrier: " + std::to_string(nodes_.size()) + " contact points (" +
               mesh.string("type") + ")");

@@ -45,7 +45,7 @@ class ShellSolver : public participant::Solver {
   participant::TimeStep configure(const participant::ConfigureContext& ctx,
                                   data::Payload& initial) override {
     auto root = ctx.scene.root();
-    sc_ = build_shell(root, ctx.scene.file());
+    sc_ = build_shell(root);
     output_dir_ = ctx.output_dir;
     for (const auto& note : sc_.notes) log::info(note);
     state_ = ShellState::zeros(model().num_nodes());

@@ -37,11 +37,10 @@ Mesh half_disc(const scene::Node& m) {
   return mesh;
 }
 
-Mesh imported(const scene::Node& m, const std::string& type, const std::string& scene_file) {
-  std::filesystem::path file = m.string("file");
-  if (file.empty())
+Mesh imported(const scene::Node& m, const std::string& type) {
+  if (m.string("file").empty())
     throw SceneError(fmt::format("{}: a mesh file is needed for type {}", m.where("file"), type));
-  if (file.is_relative()) file = std::filesystem::path(scene_file).parent_path() / file;
+  const std::filesystem::path file = m.file_path("file");
   Mesh mesh;
   try {
     mesh = type == "obj" ? read_obj_file(file.string()) : read_gmsh_file(file.string());
@@ -207,12 +206,12 @@ std::vector<int> parse_node_list(const std::string& text) {
   return out;
 }
 
-SceneShell build_shell(const scene::Node& root, const std::string& scene_file) {
+SceneShell build_shell(const scene::Node& root) {
   const auto barrier = root.section("barrier");
   const auto m = barrier.section("mesh");
   SceneShell out;
   const std::string type = m.string("type");
-  Mesh mesh = type == "half_disc" ? half_disc(m) : imported(m, type, scene_file);
+  Mesh mesh = type == "half_disc" ? half_disc(m) : imported(m, type);
   const ShellMaterial mat = material(barrier.section("material"), out.notes);
   try {
     out.model = std::make_unique<ShellModel>(std::move(mesh), mat);

@@ -30,8 +30,9 @@ struct SceneShell {
   std::vector<std::string> notes;  // derived values worth a log line (modulus, supports)
 };
 
-// `scene_file` locates relative mesh paths. Throws SceneError naming file:line and key.
-SceneShell build_shell(const scene::Node& root, const std::string& scene_file);
+// Relative mesh paths are taken from the scene file's folder. Throws SceneError naming
+// file:line and key.
+SceneShell build_shell(const scene::Node& root);
 
 // "0 4 10-20" (spaces or commas; ranges inclusive) -> {0, 4, 10, ..., 20}. Throws
 // std::invalid_argument naming the bad token.
