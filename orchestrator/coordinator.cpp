@@ -255,9 +255,7 @@ class Run {
     // Wall-time accounting covers the window loop only (start-up is reported as wall time).
     for (const auto& role : peers_->roles()) peers_->at(role).timing = Timing{};
     loop_started_ = Clock::now();
-    for (const char* f : {"barrier_force", "barrier_force_x", "barrier_force_y", "barrier_force_z"})
-      series_.set_unit(f, "N");
-    series_.set_unit("stable_dt", "s");
+    set_series_units(series_);
     auto t0 = Clock::now();
     WindowLoop wl(*peers_, plan_, roles_.lbm, roles_.dem, roles_.shell, timeout_, g_stop_signal);
     wl.set_initial(state_.initial);

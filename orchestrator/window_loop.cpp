@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 #include "common/coupling/plan.hpp"
 #include "common/io/series.hpp"
@@ -123,6 +124,37 @@ WindowLoop::WindowLoop(Peers& peers, const coupling::Plan& plan, bool lbm, bool 
 
 WindowLoop::~WindowLoop() = default;
 
+void set_series_units(io::Series& series) {
+  static const std::pair<const char*, const char*> kUnits[] = {{"barrier_force", "N"},
+                                                               {"barrier_force_x", "N"},
+                                                               {"barrier_force_y", "N"},
+                                                               {"barrier_force_z", "N"},
+                                                               {"stable_dt", "s"},
+                                                               {"retained_mass", "kg"},
+                                                               {"retained_grain_mass", "kg"},
+                                                               {"retained_fluid_mass", "kg"},
+                                                               {"fluid_mass", "kg"},
+                                                               {"outflow_mass", "kg"},
+                                                               {"momentum_x", "kg m/s"},
+                                                               {"momentum_y", "kg m/s"},
+                                                               {"momentum_z", "kg m/s"},
+                                                               {"kinetic_energy", "J"},
+                                                               {"elastic_energy", "J"},
+                                                               {"potential_energy", "J"},
+                                                               {"membrane_energy", "J"},
+                                                               {"bending_energy", "J"},
+                                                               {"max_speed", "m/s"},
+                                                               {"max_displacement", "m"},
+                                                               {"contact_force_x", "N"},
+                                                               {"contact_force_y", "N"},
+                                                               {"contact_force_z", "N"},
+                                                               {"contact_force_normal", "N"},
+                                                               {"support_reaction_x", "N"},
+                                                               {"support_reaction_y", "N"},
+                                                               {"support_reaction_z", "N"}};
+  for (const auto& [figure, unit] : kUnits) series.set_unit(figure, unit);
+}
+
 void WindowLoop::set_initial(const std::map<std::string, v1::Payload>& initial) {
   if (auto it = initial.find("dem"); it != initial.end()) s_->grains = it->second.grains();
   if (auto it = initial.find("shell"); it != initial.end()) s_->nodes = it->second.nodes();
@@ -136,6 +168,17 @@ void WindowLoop::advance_window(std::uint64_t w, bool fields, io::Series& series
   }
   s_->dem_shell_window(w, fields);                // concurrent: runs while the LBM computes
   if (s_->lbm && concurrent) s_->lbm_receive(w);  // these loads act in window w + 1
+  // What the barrier holds back, grains and fluid together (each solver reports its part).
+  auto part = [&](const char* role, const char* key) {
+    auto r = s_->figures.find(role);
+    if (r == s_->figures.end()) return std::optional<double>{};
+    auto f = r->second.find(key);
+    return f == r->second.end() ? std::optional<double>{} : std::optional<double>{f->second};
+  };
+  const auto grains = part("dem", "retained_grain_mass"),
+             fluid = part("lbm", "retained_fluid_mass");
+  if (grains || fluid)
+    s_->figures["orchestrator"]["retained_mass"] = grains.value_or(0) + fluid.value_or(0);
   const double t = s_->plan.time(w + 1);
   for (const auto& [source, row] : s_->figures) series.append(source, t, row);
 }

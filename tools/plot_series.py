@@ -4,7 +4,8 @@
 usage: tools/plot_series.py RUN_DIR [SOURCE.FIGURE ...] [--out FILE.png]
 
 Without figures it plots the force on the barrier (orchestrator.barrier_force_x/y/z) when the
-run had a barrier, else every figure of the first source.
+run had a barrier, with the mass it retains (orchestrator.retained_mass, and its grain and fluid
+parts) in a second panel; else every figure of the first source.
 """
 import argparse
 import sys
@@ -37,7 +38,23 @@ def main():
         else:
             src = next(iter(f.keys()))
             figures = [f"{src}.{k}" for k in f[src].keys() if k != "time"]
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    panels = [figures]
+    if not args.figures and "orchestrator" in f and "retained_mass" in f["orchestrator"]:
+        retained = ["orchestrator.retained_mass"]
+        retained += [n for n in ("dem.retained_grain_mass", "lbm.retained_fluid_mass")
+                     if n.split(".")[0] in f and n.split(".")[1] in f[n.split(".")[0]]]
+        panels.append(retained)
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 4.5 * len(panels)), squeeze=False)
+    for ax, names in zip(axes[:, 0], panels):
+        plot_panel(ax, f, names, path)
+    axes[0, 0].set_title(args.run_dir)
+    out = args.out or f"{args.run_dir}/series.png"
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    print(f"plot_series: wrote {out}")
+
+
+def plot_panel(ax, f, figures, path):
     for name in figures:
         source, _, key = name.partition(".")
         if source not in f or key not in f[source]:
@@ -51,11 +68,6 @@ def main():
     ax.set_xlabel("time [s]")
     ax.grid(True, alpha=0.3)
     ax.legend()
-    ax.set_title(args.run_dir)
-    out = args.out or f"{args.run_dir}/series.png"
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    print(f"plot_series: wrote {out}")
 
 
 if __name__ == "__main__":

@@ -59,6 +59,14 @@ std::array<double, 3> gravity_vector(const Node& root) {
   return {m * std::sin(a), 0.0, -m * std::cos(a)};
 }
 
+std::optional<double> retention_x(const Node& root) {
+  if (!root.has("barrier")) return std::nullopt;
+  const Node b = root.section("barrier");
+  if (!b.has("retention_x") && b.section("mesh").string("type") == "half_disc")
+    return b.section("mesh").vec3("center")[0];
+  return b.number("retention_x");
+}
+
 Node Scene::root() const {
   return Node(data_, std::make_shared<const YAML::Node>(data_->root), "", "");
 }

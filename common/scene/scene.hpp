@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,11 @@ class Node {
 // The gravity vector of a scene, in the channel frame (x downhill): g (sin a, 0, -cos a) from
 // gravity.magnitude and gravity.slope_deg. The one place that rule is written.
 std::array<double, 3> gravity_vector(const Node& root);
+
+// The x of the plane across the channel upstream of which material counts as retained by the
+// barrier (barrier.retention_x; for a half disc without it, the disc's plane); none without a
+// barrier. The one place that rule is written (the LBM and DEM report their retained masses).
+std::optional<double> retention_x(const Node& root);
 
 class Scene {
  public:

@@ -280,6 +280,11 @@ void declare_barrier(Builder& b) {
             "static: load increments of the first (self-weight) equilibrium; an exchange whose "
             "Newton iterations fail is retried with its load change split into up to this many "
             "increments.");
+  b.num("barrier.retention_x", "m", "0", Range{},
+        "x of the plane across the channel upstream of which (x below it) grains and fluid count "
+        "as retained (series dem/retained_grain_mass, lbm/retained_fluid_mass, "
+        "orchestrator/retained_mass); without it a half disc uses its own plane, "
+        "barrier.mesh.center's x.");
   b.num("barrier.mass_damping", "1/s", "0", kNonNegative,
         "Rayleigh mass-proportional damping alpha of the shell (force alpha M v); explicit "
         "and implicit.");

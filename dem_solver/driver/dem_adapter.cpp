@@ -31,6 +31,7 @@ class DemSolver : public participant::Solver {
     sw_.emplace(build_world(ctx.scene.root(), rng));
     with_nodes_ = ctx.coupled("dem-shell");
     to_lbm_ = ctx.coupled("lbm-dem");
+    retention_x_ = scene::retention_x(ctx.scene.root());
     // Every role writes its fields into RUN_DIR/fields/ (docs/outputs.md); no folder, no fields.
     fields_dir_ = ctx.output_dir.empty() ? "" : ctx.output_dir + "/fields";
     limits_.max_overlap_ratio = sw_->max_overlap_ratio;
@@ -97,15 +98,24 @@ class DemSolver : public participant::Solver {
     const World& w = sw_->world;
     const Energies e = energies(w);
     const OverlapPeak peak = max_overlap_ratio(w);
-    return {step_,
-            {{"grains", static_cast<double>(w.grains().size())},
-             {"kinetic_energy", e.translational + e.rotational},
-             {"elastic_energy", e.elastic},
-             {"potential_energy", e.potential},
-             {"grain_contacts", static_cast<double>(w.grain_contact_count())},
-             {"wall_contacts", static_cast<double>(w.wall_contact_count())},
-             {"barrier_contacts", static_cast<double>(w.node_contact_count())},
-             {"max_overlap_ratio", peak.ratio}}};
+    participant::Diagnostics d{step_,
+                               {{"grains", static_cast<double>(w.grains().size())},
+                                {"kinetic_energy", e.translational + e.rotational},
+                                {"elastic_energy", e.elastic},
+                                {"potential_energy", e.potential},
+                                {"grain_contacts", static_cast<double>(w.grain_contact_count())},
+                                {"wall_contacts", static_cast<double>(w.wall_contact_count())},
+                                {"barrier_contacts", static_cast<double>(w.node_contact_count())},
+                                {"max_overlap_ratio", peak.ratio}}};
+    if (retention_x_) {
+      // Mass of the grains upstream of the barrier's plane: what it holds back.
+      const GrainState& g = w.grains();
+      double m = 0;
+      for (std::size_t i = 0; i < g.size(); ++i)
+        if (g.x[i].x < *retention_x_) m += g.mass[i];
+      d.figures["retained_grain_mass"] = m;
+    }
+    return d;
   }
 
   std::vector<std::string> write_checkpoint(const std::string& dir) override {
@@ -211,6 +221,7 @@ class DemSolver : public participant::Solver {
   participant::TimeStep step_;
   DivergenceLimits limits_;
   bool with_nodes_ = false, to_lbm_ = false;
+  std::optional<double> retention_x_;
 };
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -54,6 +55,7 @@ class LbmSolver : public participant::Solver {
                                      fluid.number("max_speed"), fluid.number("mach_max"),
                                      solver_->units().dx())};
     with_grains_ = ctx.coupled("lbm-dem");
+    retention_x_ = scene::retention_x(ctx.scene.root());
     output_dir_ = ctx.output_dir;
     log::info(fmt::format("lbm: time step {:.6g} s set by {}; kernel {}", step_.dt, step_.criterion,
                           solver_->kernel() == Kernel::kPlainBox ? "plain box" : "general"));
@@ -104,6 +106,7 @@ class LbmSolver : public participant::Solver {
                                        {"liquid_cells", static_cast<double>(d.liquid_cells)},
                                        {"interface_cells", static_cast<double>(d.interface_cells)}};
     if (with_grains_) f["unresolved_grains"] = static_cast<double>(unresolved_);
+    if (retention_x_) f["retained_fluid_mass"] = retained_mass(*retention_x_);
     return {step_, f};
   }
 
@@ -211,6 +214,27 @@ class LbmSolver : public participant::Solver {
     }
   }
 
+  // Fluid mass [kg] in the cells whose centres lie upstream of the plane x = x_cut.
+  double retained_mass(double x_cut) const {
+    const State& st = solver_->state();
+    const Grid& g = st.grid;
+    const std::size_t n = g.cells();
+    const double cut = (x_cut - g.origin.x) / g.dx - 0.5;  // centre of cell i at i + 1/2
+    const int nx = std::clamp(static_cast<int>(std::ceil(cut)), 0, g.nx);
+    double m = 0;
+    for (int z = 0; z < g.nz; ++z)
+      for (int y = 0; y < g.ny; ++y)
+        for (int x = 0; x < nx; ++x) {
+          const std::size_t i = g.index(x, y, z);
+          if (st.flag[i] == Cell::kInterface) {
+            m += st.mass[i];
+          } else if (st.flag[i] == Cell::kLiquid) {
+            for (int q = 0; q < kQ; ++q) m += st.f[q * n + i];
+          }
+        }
+    return solver_->units().mass_to_si(m);
+  }
+
   void fill_loads(data::GrainLoads& out) const {
     const std::vector<GrainLoad> loads = solver_->window_loads();
     out.resize(loads.size());
@@ -234,6 +258,7 @@ class LbmSolver : public participant::Solver {
   DivergenceLimits limits_;
   Vec3 gravity_;
   bool with_grains_ = false, warned_unresolved_ = false;
+  std::optional<double> retention_x_;
   std::string output_dir_;
   std::vector<GrainState> grains_;
   GrainMap map_;

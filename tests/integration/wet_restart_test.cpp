@@ -25,8 +25,16 @@ TEST(Restart, WetDebrisFlowResumesBitIdentical) {
   const auto fields = files_under(out + "/fields");
   ASSERT_TRUE(fields.contains("fluid.xdmf"));
   ASSERT_TRUE(fields.contains("grains.xdmf"));
-  ASSERT_GT(report(out)["final_figures"]["lbm.max_speed"].get<double>(), 0.1)
+  const auto fig = report(out)["final_figures"];
+  ASSERT_GT(fig["lbm.max_speed"].get<double>(), 0.1)
       << "the fluid does not move: the test would prove little";
+  // Retention: after 0.08 s all the mud is still upstream of the barrier (its front starts
+  // 0.6 m before it), and the orchestrator's total is the grains' part plus the fluid's.
+  const double fluid = fig["lbm.fluid_mass"].get<double>();
+  EXPECT_NEAR(fig["lbm.retained_fluid_mass"].get<double>(), fluid, 1e-12 * fluid);
+  EXPECT_GT(fig["dem.retained_grain_mass"].get<double>(), 0.0);
+  EXPECT_NEAR(fig["orchestrator.retained_mass"].get<double>(),
+              fig["dem.retained_grain_mass"].get<double>() + fluid, 1e-9 * fluid);
   for (const auto& e : fs::directory_iterator(out + "/checkpoints"))
     if (e.path().filename() != "w000000000030") fs::remove_all(e.path());
   fs::remove_all(out + "/fields");
