@@ -44,3 +44,11 @@ assert mem_s > 0 and ben_s > 0, "no elastic energy: the check would prove nothin
 assert abs(mem - mem_s) <= 1e-5 * mem_s
 assert abs(ben - ben_s) <= 1e-5 * ben_s
 assert abs(umax - umax_s) <= 1e-6 * umax_s + 1e-9
+
+# The user's picture of the same frame (tools/plot_barrier.py) is drawn from these files.
+import os  # noqa: E402
+
+tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "plot_barrier.py")
+png = work + "/barrier_energy.png"
+subprocess.run([sys.executable, tool, work, "--out", png], check=True)
+assert os.path.getsize(png) > 10000, "plot_barrier wrote no picture"
