@@ -1,12 +1,12 @@
-# Default demo: 30 boulders (radius 0.1-0.25 m, as in the paper) slide down the 15 degree
+# Dry demo: 30 boulders (radius 0.1-0.25 m, as in the paper) slide down the 15 degree
 # half-pipe channel (W = 8 m) into the paper's reference barrier: a flexible half disc spanning
 # the channel (Loop-subdivision Kirchhoff-Love shell with the paper's equivalent-net material,
 # E_s = 0.26 GPa, h_s = 0.01 m, pinned along the arc, top rim 10x stiffer), whose control nodes,
 # 0.3 m apart, are the contact points of the net. The force history on the barrier, its
 # deflection and its support reactions are recorded.
 #
-# There is no fluid yet (lbm_solver, issue #4): a dry run. Swap the barrier for the rigid
-# substitute with solvers.shell.command: rigid_barrier.
+# A dry run (no fluid section, so no lbm_solver): the wet counterpart is debris_flow.yaml.
+# Swap the barrier for the rigid substitute with solvers.shell.command: rigid_barrier.
 run:
   name: demo
   duration: 0.3
