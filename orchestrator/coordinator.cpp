@@ -179,7 +179,7 @@ class Run {
     if (options_.record) {
       fs::create_directories(report_.out_dir + "/trace");
       try {
-        peers_->record_to(report_.out_dir + "/trace");
+        peers_->record_to(report_.out_dir + "/trace", options_.record_compress);
       } catch (const std::runtime_error& e) {
         throw RunFailure(e.what());
       }
@@ -297,9 +297,12 @@ class Run {
     progress.finish(plan_.windows, plan_.end_time());
     report_.loop_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     report_.final_figures = wl.last_figures();
-    if (options_.record && plan_.windows > first)
-      report_.trace_bytes_per_window =
-          static_cast<double>(peers_->trace_bytes()) / static_cast<double>(plan_.windows - first);
+    if (options_.record && plan_.windows > first) {
+      const auto n = static_cast<double>(plan_.windows - first);
+      report_.trace_bytes_per_window = static_cast<double>(peers_->trace_bytes()) / n;
+      report_.trace_message_bytes_per_window = static_cast<double>(peers_->message_bytes()) / n;
+      report_.trace_compressed = options_.record_compress;
+    }
   }
 
   // RUN_DIR/run.json: what `resume` needs to relaunch the run.

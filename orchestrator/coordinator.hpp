@@ -11,11 +11,12 @@ struct RunOptions {
   std::string scene_file;
   std::string out_dir;  // empty: runs/<run.name>-<date-time>
   bool progress = true;
-  long checkpoint_every = -1;   // windows; -1: the scene's run.checkpoint_every
-  double checkpoint_wall = -1;  // s of wall time; -1: the scene's run.checkpoint_wall_interval
-  double duration = -1;         // simulated s; -1: the scene's run.duration
-  std::string resume_dir;       // set by resume_run: continue this run
-  bool record = false;          // write RUN_DIR/trace/<role>.trace
+  long checkpoint_every = -1;    // windows; -1: the scene's run.checkpoint_every
+  double checkpoint_wall = -1;   // s of wall time; -1: the scene's run.checkpoint_wall_interval
+  double duration = -1;          // simulated s; -1: the scene's run.duration
+  std::string resume_dir;        // set by resume_run: continue this run
+  bool record = false;           // write RUN_DIR/trace/<role>.trace
+  bool record_compress = false;  // with record: deflate each message (trace/trace.hpp)
 };
 
 // Returns the process exit code: 0 completed, 1 failed (the report says why), 2 bad scene,

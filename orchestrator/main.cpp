@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "No progress line and no report on stderr");
   run->add_flag("--record", opts.record,
                 "Record every message to and from each solver in RUN_DIR/trace/<role>.trace");
+  run->add_flag("--record-compress", opts.record_compress,
+                "As --record, each message deflated (zlib); replay reads both forms");
   run->add_option(
       "--checkpoint-wall", opts.checkpoint_wall,
       "Seconds of wall time between checkpoints (overrides run.checkpoint_wall_interval)");
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
   }
   if (*run) {
     opts.progress = !quiet;
+    opts.record = opts.record || opts.record_compress;
     return orchestrator::run_scene(opts);
   }
   if (*check) {

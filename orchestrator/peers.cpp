@@ -15,14 +15,20 @@ namespace v1 = protocol::v1;
 Peers::Peers(transport::Hub& hub, std::string run_id) : hub_(hub), run_id_(std::move(run_id)) {}
 Peers::~Peers() = default;
 
-void Peers::record_to(const std::string& dir) {
+void Peers::record_to(const std::string& dir, bool compress) {
   for (const auto& [role, p] : peers_)
-    traces_[role] = std::make_unique<trace::Writer>(dir + "/" + role + ".trace");
+    traces_[role] = std::make_unique<trace::Writer>(dir + "/" + role + ".trace", compress);
 }
 
 std::uint64_t Peers::trace_bytes() const {
   std::uint64_t n = 0;
   for (const auto& [role, t] : traces_) n += t->bytes_written();
+  return n;
+}
+
+std::uint64_t Peers::message_bytes() const {
+  std::uint64_t n = 0;
+  for (const auto& [role, t] : traces_) n += t->message_bytes();
   return n;
 }
 

@@ -77,9 +77,11 @@ class Peers {
   // Sends Shutdown to every live solver, waits briefly for Goodbye, and stops every process.
   void shutdown_all(const std::string& reason);
   std::uint64_t current_window = 0;
-  // Records every message to and from each solver in DIR/<role>.trace from now on.
-  void record_to(const std::string& dir);
-  std::uint64_t trace_bytes() const;
+  // Records every message to and from each solver in DIR/<role>.trace from now on, each
+  // message deflated on its own if `compress`.
+  void record_to(const std::string& dir, bool compress);
+  std::uint64_t trace_bytes() const;    // the trace files' sizes
+  std::uint64_t message_bytes() const;  // the recorded messages' own sizes (uncompressed)
 
  private:
   void pump(std::chrono::milliseconds slice);  // receive one message if any, into the inbox

@@ -13,8 +13,11 @@ std::string report_text(const ReportData& d) {
   out += fmt::format("scene:   {}\noutputs: {}\nstatus:  {}\n", d.scene_file, d.out_dir,
                      d.completed ? "completed" : "FAILED: " + d.status);
   if (d.trace_bytes_per_window > 0)
-    out += fmt::format("trace:   {}/trace, {:.0f} bytes per window\n", d.out_dir,
-                       d.trace_bytes_per_window);
+    out += fmt::format(
+        "trace:   {}/trace, {:.0f} bytes per window{}\n", d.out_dir, d.trace_bytes_per_window,
+        d.trace_compressed
+            ? fmt::format(" (compressed from {:.0f})", d.trace_message_bytes_per_window)
+            : "");
   if (d.resumed_from >= 0)
     out += fmt::format("resumed: from the checkpoint of window {}\n", d.resumed_from);
   out += "\nSolvers\n";
@@ -66,7 +69,9 @@ std::string report_json(const ReportData& d) {
             {"loop_seconds", d.loop_seconds},
             {"final_figures", d.final_figures},
             {"resumed_from_window", d.resumed_from},
-            {"trace_bytes_per_window", d.trace_bytes_per_window}};
+            {"trace_bytes_per_window", d.trace_bytes_per_window},
+            {"trace_message_bytes_per_window", d.trace_message_bytes_per_window},
+            {"trace_compressed", d.trace_compressed}};
   if (d.plan)
     j["plan"] = {{"window_dt", d.plan->window_dt},
                  {"windows", d.plan->windows},

@@ -24,9 +24,10 @@ struct ReportData {
   bool completed = false;
   const coupling::Plan* plan = nullptr;  // null if the run failed before planning
   std::uint64_t windows_done = 0;
-  long resumed_from = -1;
-  double trace_bytes_per_window =
-      0;  // with --record  // window of the checkpoint resumed from; -1: a fresh run
+  long resumed_from = -1;  // window of the checkpoint resumed from; -1: a fresh run
+  // With --record: the trace files' bytes per window, and the messages' own (uncompressed).
+  double trace_bytes_per_window = 0, trace_message_bytes_per_window = 0;
+  bool trace_compressed = false;  // --record-compress
   double wall_seconds = 0, loop_seconds = 0;
   std::vector<SolverSummary> solvers;
   std::map<std::string, double> final_figures;

@@ -39,10 +39,26 @@ int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory)
                    "Exit if the orchestrator is silent this long (s)")
       ->capture_default_str();
 
-  std::string scene_file, out_dir = "runs/" + info.name;
+  std::string scene_file;
+  StandaloneOptions standalone{"", "runs/" + info.name};
   auto* run = app.add_subcommand("run", "Run a scene that needs only this program, standalone");
-  run->add_option("SCENE", scene_file, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", out_dir, "Output directory")->capture_default_str();
+  run->add_option("SCENE", standalone.scene_file, "Scene file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--out", standalone.out_dir, "Output directory")->capture_default_str();
+  run->add_option("--checkpoint-every", standalone.checkpoint_every,
+                  "Windows between checkpoints in OUT/checkpoints (overrides "
+                  "run.checkpoint_every)");
+  run->add_option(
+      "--checkpoint-wall", standalone.checkpoint_wall,
+      "Seconds of wall time between checkpoints (overrides run.checkpoint_wall_interval)");
+
+  std::string resume_dir;
+  auto* resume = app.add_subcommand(
+      "resume", "Continue a standalone run (run --out DIR) from its newest complete checkpoint");
+  resume->add_option("DIR", resume_dir, "The run's output directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
 
   auto* check = app.add_subcommand("check", "Validate a scene for this program and exit");
   check->add_option("SCENE", scene_file, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
@@ -66,7 +82,8 @@ int main(int argc, char** argv, const ProgramInfo& info, const Factory& factory)
   try {
     auto solver = factory();
     if (*connect) return serve(*solver, serve_opts);
-    if (*run) return run_standalone(*solver, info, scene_file, out_dir);
+    if (*run) return run_standalone(*solver, info, standalone);
+    if (*resume) return resume_standalone(*solver, info, resume_dir);
     if (*replay_cmd) return replay(*solver, trace_file, from_window, tolerance);
     auto scene = scene::Scene::from_file(scene_file);
     data::Payload initial;

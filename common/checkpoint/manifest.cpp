@@ -1,4 +1,4 @@
-#include "orchestrator/checkpoint.hpp"
+#include "common/checkpoint/manifest.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 
 #include "common/io/state_file.hpp"
 
-namespace dfb::orchestrator {
+namespace dfb::checkpoint {
 namespace fs = std::filesystem;
 
 std::string checkpoint_folder(const std::string& run_dir, std::uint64_t window) {
@@ -91,4 +91,4 @@ void prune_checkpoints(const std::string& run_dir, std::size_t keep) {
       fs::remove_all(e.path());
 }
 
-}  // namespace dfb::orchestrator
+}  // namespace dfb::checkpoint

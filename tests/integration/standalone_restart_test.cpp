@@ -1,0 +1,169 @@
+// Checkpoints of a solver run alone (`<solver> run SCENE --out DIR --checkpoint-every N`) and
+// `<solver> resume DIR`: the resumed run's time series and field files equal those of the run
+// straight through, byte for byte, for the DEM (grains in contact at the checkpoint, killed
+// mid-run) and the LBM (the Bingham dam break); damaged or mismatched checkpoints are refused
+// with the file and the reason.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "tests/integration/harness.hpp"
+
+namespace {
+using namespace dfb::testing;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+std::vector<std::string> folders(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void expect_same_fields(const std::map<std::string, std::string>& want, const std::string& dir) {
+  const auto got = files_under(dir);
+  EXPECT_EQ(got.size(), want.size());
+  for (const auto& [name, bytes] : want)
+    EXPECT_TRUE(got.contains(name) && got.at(name) == bytes) << name << " differs";
+}
+
+TEST(StandaloneRestart, DemKilledAndResumedIsBitIdentical) {
+  const std::string scene = scene_path("standalone_restart_grains.yaml");
+  const std::string dir = fresh_dir("sa-dem");
+  const std::string straight = dir + "/straight", killed = dir + "/killed";
+  ASSERT_EQ(run({bin("dem_solver"), "run", scene, "--out", straight, "--checkpoint-every", "400"},
+                dir + "/straight.log"),
+            0)
+      << read_file(dir + "/straight.log");
+  const auto r = report(straight);
+  ASSERT_GT(r["windows"].get<int>(), 1200) << "too short to be killed after two checkpoints";
+  EXPECT_EQ(folders(straight + "/checkpoints").size(), 2u);  // run.checkpoint_keep
+  const auto fields = files_under(straight + "/fields");
+  ASSERT_TRUE(fields.contains("grains.xdmf"));
+
+  // Killed once its second checkpoint is complete (or later: any checkpoint will do).
+  auto proc = start({bin("dem_solver"), "run", scene, "--out", killed, "--checkpoint-every", "400"},
+                    dir + "/killed.log");
+  const std::string second = killed + "/checkpoints/w000000000800";
+  for (int i = 0; i < 10000 && !fs::exists(second); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(proc.pid, SIGKILL);
+  proc.wait();
+  ASSERT_TRUE(fs::exists(second)) << read_file(dir + "/killed.log");
+  ASSERT_FALSE(fs::exists(killed + "/series.h5")) << "the run ended before it was killed";
+
+  ASSERT_EQ(run({bin("dem_solver"), "resume", killed}, dir + "/resume.log"), 0)
+      << read_file(dir + "/resume.log");
+  EXPECT_GE(report(killed)["resumed_from_window"].get<int>(), 800);
+  EXPECT_EQ(read_file(killed + "/series.h5"), read_file(straight + "/series.h5"))
+      << "resumed time series differ from the straight run";
+  expect_same_fields(fields, killed + "/fields");
+}
+
+// The dam break (fluid only, 3465 windows, ~2 s): resumed from its checkpoint of window 2000
+// (the newer one deleted, as if killed before it), with the field frames after it deleted, it
+// writes the same series, frames and index again.
+TEST(StandaloneRestart, LbmDamBreakResumedIsBitIdentical) {
+  const std::string scene = std::string(DFB_SHIPPED_SCENES_DIR) + "/dam_break.yaml";
+  const std::string dir = fresh_dir("sa-lbm"), out = dir + "/out";
+  ASSERT_EQ(run({bin("lbm_solver"), "run", scene, "--out", out, "--checkpoint-every", "1000"},
+                dir + "/run.log"),
+            0)
+      << read_file(dir + "/run.log");
+  const std::string straight = read_file(out + "/series.h5");
+  const auto fields = files_under(out + "/fields");
+  ASSERT_TRUE(fields.contains("fluid.xdmf"));
+  ASSERT_EQ(folders(out + "/checkpoints"),
+            (std::vector<std::string>{"w000000002000", "w000000003000"}));
+  fs::remove_all(out + "/checkpoints/w000000003000");
+  fs::remove(out + "/series.h5");
+  fs::remove(out + "/fields/fluid.xdmf");
+  int removed = 0;
+  for (const auto& e : fs::directory_iterator(out + "/fields/fluid"))
+    if (e.path().filename().string() > "fluid_00002000.h5") removed += fs::remove(e.path());
+  ASSERT_GE(removed, 4);
+  ASSERT_EQ(run({bin("lbm_solver"), "resume", out}, dir + "/resume.log"), 0)
+      << read_file(dir + "/resume.log");
+  EXPECT_EQ(report(out)["resumed_from_window"].get<int>(), 2000);
+  EXPECT_EQ(read_file(out + "/series.h5"), straight);
+  expect_same_fields(fields, out + "/fields");
+}
+
+class StandaloneFinished : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir("sa-finished");
+    scene_ = scene_variant("standalone_restart_grains.yaml", dir_ + "/scene.yaml",
+                           {{"duration: 0.2", "duration: 0.05"}});
+    out_ = dir_ + "/out";
+    ASSERT_EQ(run({bin("dem_solver"), "run", scene_, "--out", out_, "--checkpoint-every", "100"},
+                  dir_ + "/run.log"),
+              0)
+        << read_file(dir_ + "/run.log");
+    straight_ = read_file(out_ + "/series.h5");
+    kept_ = folders(out_ + "/checkpoints");
+    ASSERT_EQ(kept_.size(), 2u);
+  }
+  int resume() { return run({bin("dem_solver"), "resume", out_}, dir_ + "/resume.log"); }
+  std::string dir_, scene_, out_, straight_;
+  std::vector<std::string> kept_;
+};
+
+TEST_F(StandaloneFinished, CorruptedNewestCheckpointFallsBackToThePrevious) {
+  const std::string manifest = read_file(out_ + "/checkpoints/" + kept_[1] + "/manifest.json");
+  const std::string victim = out_ + "/checkpoints/" + kept_[1] + "/standalone.h5";
+  std::string bytes = read_file(victim);
+  bytes[bytes.size() - 3] ^= 0x5a;
+  std::ofstream(victim, std::ios::binary) << bytes;
+  ASSERT_EQ(resume(), 0) << read_file(dir_ + "/resume.log");
+  EXPECT_THAT(read_file(dir_ + "/resume.log"),
+              HasSubstr("refused checkpoint " + victim + ": checksum "));
+  EXPECT_EQ(report(out_)["resumed_from_window"].get<int>(), std::stoi(kept_[0].substr(1)));
+  EXPECT_EQ(read_file(out_ + "/series.h5"), straight_);
+}
+
+TEST_F(StandaloneFinished, ChangedSceneIsRefused) {
+  std::ofstream(scene_, std::ios::app) << "# edited\n";
+  EXPECT_EQ(resume(), 1);
+  EXPECT_THAT(read_file(dir_ + "/resume.log"), HasSubstr("taken with another scene"));
+  EXPECT_THAT(read_file(dir_ + "/resume.log"), HasSubstr("no complete, valid checkpoint"));
+}
+
+TEST_F(StandaloneFinished, ResumedByAnotherProgramIsRefused) {
+  EXPECT_EQ(run({bin("lbm_solver"), "resume", out_}, dir_ + "/other.log"), 1);
+  EXPECT_THAT(read_file(dir_ + "/other.log"),
+              HasSubstr("/run.json: a run of dem_solver; resume it with dem_solver resume"));
+}
+
+TEST(StandaloneRestart, RunWithoutCheckpointsCannotResume) {
+  const std::string dir = fresh_dir("sa-none"), out = dir + "/out";
+  const std::string scene = scene_variant("standalone_restart_grains.yaml", dir + "/scene.yaml",
+                                          {{"duration: 0.2", "duration: 0.01"}});
+  ASSERT_EQ(run({bin("dem_solver"), "run", scene, "--out", out}, dir + "/run.log"), 0);
+  EXPECT_EQ(run({bin("dem_solver"), "resume", out}, dir + "/resume.log"), 1);
+  EXPECT_THAT(read_file(dir + "/resume.log"),
+              HasSubstr("no complete, valid checkpoint to resume from (none was written: see "
+                        "run.checkpoint_every or --checkpoint-every)"));
+}
+
+// Checkpoints by wall time (here: after every window) change nothing in the outputs.
+TEST(StandaloneRestart, CheckpointsByWallTimeResumeIdentically) {
+  const std::string dir = fresh_dir("sa-wall"), out = dir + "/out", plain = dir + "/plain";
+  const std::string scene = scene_variant("standalone_restart_grains.yaml", dir + "/scene.yaml",
+                                          {{"duration: 0.2", "duration: 0.01"}});
+  ASSERT_EQ(run({bin("dem_solver"), "run", scene, "--out", plain}, dir + "/plain.log"), 0);
+  ASSERT_EQ(run({bin("dem_solver"), "run", scene, "--out", out, "--checkpoint-wall", "1e-9"},
+                dir + "/run.log"),
+            0)
+      << read_file(dir + "/run.log");
+  EXPECT_EQ(folders(out + "/checkpoints").size(), 2u);
+  EXPECT_EQ(read_file(out + "/series.h5"), read_file(plain + "/series.h5"));
+  ASSERT_EQ(run({bin("dem_solver"), "resume", out}, dir + "/resume.log"), 0)
+      << read_file(dir + "/resume.log");
+  EXPECT_EQ(read_file(out + "/series.h5"), read_file(plain + "/series.h5"));
+}
+
+}  // namespace
