@@ -2,7 +2,8 @@
 // Bingham dam break counting liquid + interface cells, (c) the dam break with 1000 immersed
 // grains, each on 1 and 2 OpenMP threads, beside a STREAM-style triad measured in the same run
 // and the roofline it implies.
-// Usage: lbm_bench [--quick] [--case a|b|c] [--threads N]
+// Usage: lbm_bench [--quick] [--case a|b|c] [--threads N] [--box N]
+// (--box N: the box of (a) is N x N x N/2, e.g. 24 to measure the kernel in cache.)
 #include <omp.h>
 
 #include <algorithm>
@@ -122,14 +123,18 @@ Result run_dam(int steps, int grains) {
 int main(int argc, char** argv) {
   bool quick = false;
   char only = 0;
+  int box_arg = 0;
   std::vector<int> thread_counts = {1, 2};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     if (std::strcmp(argv[i], "--case") == 0 && i + 1 < argc) only = argv[++i][0];
     if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
       thread_counts = {std::atoi(argv[++i])};
+    if (std::strcmp(argv[i], "--box") == 0 && i + 1 < argc) box_arg = std::atoi(argv[++i]);
   }
-  const int box_n = quick ? 64 : 128, box_steps = quick ? 5 : 30, dam_steps = quick ? 5 : 60;
+  const int box_n = box_arg > 0 ? box_arg : (quick ? 64 : 128), dam_steps = quick ? 5 : 60;
+  // About 30 M cell updates (a), whatever the box size.
+  const int box_steps = std::max(5, int((quick ? 6e6 : 3e7) / (box_n * box_n * (box_n / 2))));
   std::printf("# lbm_bench: D3Q19 double, pull scheme with two arrays\n");
   std::printf("# bytes per cell update: 19 loads + 19 stores of 8 B = 304 B (STREAM counting);\n");
   std::printf("# roofline MLUPS = triad GB/s / 304 B\n");
