@@ -7,6 +7,7 @@
 // 19 distributions of a cell stay in registers from load to store, and no remainder loop runs
 // scalar.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -52,6 +53,20 @@ inline DFB_LBM_INLINE void stream(double* p, V v) {
 inline void fence() {
 #if defined(__AVX__)
   _mm_sfence();
+#endif
+}
+inline DFB_LBM_INLINE V sqrt(V v) {
+#if defined(__AVX512F__) && !defined(__clang__)
+  // The masked builtin with v as pass-through: _mm512_sqrt_pd's undefined pass-through value
+  // trips -Wmaybe-uninitialized in g++ 12.
+  return __builtin_ia32_sqrtpd512_mask(v, v, -1, _MM_FROUND_CUR_DIRECTION);
+#elif defined(__AVX512F__)
+  return reinterpret_cast<V>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(v)));
+#elif defined(__AVX__)
+  return reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(v)));
+#else
+  for (int l = 0; l < kLanes; ++l) v[l] = std::sqrt(v[l]);
+  return v;
 #endif
 }
 inline bool aligned(const double* p) {

@@ -1,13 +1,18 @@
 #include "lbm_solver/physics/sweep_general.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
-#include "lbm_solver/physics/collide_block.hpp"
+#include "lbm_solver/physics/bulk_lanes.hpp"
 #include "lbm_solver/physics/rheology.hpp"
 
 namespace dfb::lbm {
 
 namespace {
+
+// Cells ahead of the bulk loads to prefetch (sweep_box.cpp).
+inline constexpr int kPrefetch = 64;
 
 inline bool is_fluid(Cell c) {
   return c == Cell::kLiquid || c == Cell::kInterface;
@@ -155,54 +160,98 @@ void sweep_impl(SweepInput& in) {
       in.mass[idx] = interface ? in.mass[idx] + dm : rho;
     }
   };
-#pragma omp parallel for collapse(2) schedule(static) reduction(+ : low, high) if (n >= kParallelMin)
-  for (int z = 0; z < nz; ++z) {
-    for (int y = 0; y < ny; ++y) {
-      double outflow = 0.0;
-      // Row pointers for the bulk path: source rows of every direction (null beyond a closed
-      // face) and their flags.
-      const double* src[kQ];
-      double* dst[kQ];
-      const Cell* frow[kQ];
-      std::size_t rowbase[kQ];
-      bool row_ok = bulk_allowed;
-      for (int q = 0; q < kQ; ++q) {
-        const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
-        const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
-        row_ok = row_ok && sy >= 0 && sz >= 0;
-        const std::size_t srow = g.index(0, sy < 0 ? 0 : sy, sz < 0 ? 0 : sz);
-        rowbase[q] = sy >= 0 && sz >= 0 ? srow : kNoRow;
-        src[q] = fin + q * n + srow;
-        dst[q] = fout + q * n + g.index(0, y, z);
-        frow[q] = in.flag + srow;
-      }
-      // A bulk cell is liquid, away from the x ends, and all its neighbours
-      // are liquid or interface: plain streaming, vectorized collision.
-      auto bulk = [&](int x) {
-        if (!row_ok || x < 1 || x > nx - 2) return false;
-        const std::size_t idx = g.index(x, y, z);
-        if (in.flag[idx] != Cell::kLiquid) return false;
-        bool ok = true;
-        for (int q = 1; q < kQ; ++q) ok = ok && is_fluid(frow[q][x - kC[q][0]]);
-        return ok;
-      };
-      for (int x = 0; x < nx;) {
-        if (bulk(x)) {
-          int e = x + 1;
-          while (e < nx && e - x < kBlock && bulk(e)) ++e;
-          const std::size_t idx = g.index(x, y, z);
-          BlockGrains bg;
-          if constexpr (kGrains) bg = {in.grain_slot + idx, in.slot_velocity, in.slot_force};
-          collide_block<kTrt, kRheo, kGrains>(src, dst, x, e - x, bp,
-                                              kFs ? in.rho_out + idx : nullptr,
-                                              kFs ? in.mass + idx : nullptr, low, high, bg);
-          x = e;
+  // Liquid flags standing for the rows beyond a closed face: their directions bounce back,
+  // which the bulk path does too.
+  const std::vector<Cell> liquid_row(std::size_t(nx), Cell::kLiquid);
+#pragma omp parallel reduction(+ : low, high) if (n >= kParallelMin)
+  {
+    std::vector<std::uint8_t> mask(std::size_t(nx), 0);  // per thread: bulk cells of a row
+#pragma omp for collapse(2) schedule(static)
+    for (int z = 0; z < nz; ++z) {
+      for (int y = 0; y < ny; ++y) {
+        double outflow = 0.0;
+        const std::size_t row = g.index(0, y, z);
+        const Cell* self = in.flag + row;
+        // Rows without liquid or interface cells (gas, walls: most of a debris-flow scene)
+        // cost one pass over their flags.
+        bool any = false;
+        for (int x = 0; x < nx; ++x) any |= is_fluid(self[x]);
+        if (!any) {
+          if (in.row_outflow) in.row_outflow[std::size_t(y) + std::size_t(ny) * z] = 0.0;
           continue;
         }
-        scalar_cell(x, y, z, rowbase, outflow, low, high);
-        ++x;
+        // Source rows of every direction: rowbase (kNoRow beyond a closed face) for the scalar
+        // path; for the bulk path the offset of the pulled value of cell 0 (beyond a closed
+        // face: the cell's own opposite direction, bounce-back) and the source row's flags.
+        std::ptrdiff_t boff[kQ];
+        double* dst[kQ];
+        const Cell* frow[kQ];
+        std::size_t rowbase[kQ];
+        for (int q = 0; q < kQ; ++q) {
+          const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
+          const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
+          const bool open = sy >= 0 && sz >= 0;
+          const std::size_t srow = open ? g.index(0, sy, sz) : 0;
+          rowbase[q] = open ? srow : kNoRow;
+          boff[q] = open ? std::ptrdiff_t(q * n + srow) - kC[q][0]
+                         : std::ptrdiff_t(opposite(q) * n + row);
+          dst[q] = fout + q * n + row;
+          frow[q] = open ? in.flag + srow : liquid_row.data();
+        }
+        // A bulk cell is liquid, away from the x ends, and all its neighbours are liquid or
+        // interface (or beyond a closed face): plain streaming, vectorized collision.
+        std::uint8_t* bm = mask.data();
+        bm[0] = bm[nx - 1] = 0;
+        if (bulk_allowed) {
+          // Byte arithmetic under omp simd (the 19 row pointers defeat the alias analysis):
+          // liquid is 1 and interface 2, so c - 1 <= 1 (unsigned) tests "fluid".
+#pragma omp simd
+          for (int x = 1; x < nx - 1; ++x) {
+            unsigned ok = std::uint8_t(self[x]) == 1;
+            static_for<kQ>([&](auto q) DFB_LBM_INLINE {
+              if constexpr (decltype(q)::value != 0)
+                ok &= std::uint8_t(std::uint8_t(frow[q][x - kC[q][0]]) - 1) <= 1;
+            });
+            bm[x] = std::uint8_t(ok);
+          }
+        } else {
+          std::fill(mask.begin(), mask.end(), 0);
+        }
+        auto lanes = [&](int x, int from) DFB_LBM_INLINE {
+          simd::V f[kQ];
+          static_for<kQ>([&](auto q) DFB_LBM_INLINE {
+            f[q] = simd::load(fin + boff[q] + x);
+            __builtin_prefetch(fin + boff[q] + x + kPrefetch, 0, 3);  // as in sweep_box
+          });
+          BlockGrains bg;
+          if constexpr (kGrains) bg = {in.grain_slot + row + x, in.slot_velocity, in.slot_force};
+          const simd::V rho = simd::bulk_lanes<kTrt, kRheo, kGrains>(f, bp, bg, from, low, high);
+          static_for<kQ>([&](auto q) DFB_LBM_INLINE { simd::store(dst[q] + x, f[q]); });
+          if constexpr (kFs) {
+            simd::store(in.rho_out + row + x, rho);
+            simd::store(in.mass + row + x, rho);
+          }
+        };
+        for (int x = 0; x < nx;) {
+          if (!bm[x]) {
+            if (is_fluid(self[x])) scalar_cell(x, y, z, rowbase, outflow, low, high);
+            ++x;
+            continue;
+          }
+          int e = x + 1;
+          while (bm[e]) ++e;           // bm[nx - 1] == 0
+          if (e - x < simd::kLanes) {  // too short for a vector
+            for (; x < e; ++x) scalar_cell(x, y, z, rowbase, outflow, low, high);
+            continue;
+          }
+          for (; x + simd::kLanes <= e; x += simd::kLanes) lanes(x, 0);
+          // The rest by one vector ending at e, overlapping the last: its overlapped lanes are
+          // recomputed from the same inputs (same values) and not counted twice.
+          if (x < e) lanes(e - simd::kLanes, x - (e - simd::kLanes));
+          x = e;
+        }
+        if (in.row_outflow) in.row_outflow[std::size_t(y) + std::size_t(ny) * z] = outflow;
       }
-      if (in.row_outflow) in.row_outflow[std::size_t(y) + std::size_t(ny) * z] = outflow;
     }
   }
   in.clamp_low = low;
