@@ -185,7 +185,7 @@ TEST(Lifecycle, StoppedSolverHitsTheDeadlineAndIsCleanedUp) {
                                      {"timeout: 20", "timeout: 1"}});
   auto proc = start({bin("orchestrator"), "run", scene, "--out", dir + "/out"}, dir + "/log");
   int dem = 0;
-  for (int i = 0; i < 500 && dem == 0; ++i) {
+  for (int i = 0; i < 6000 && dem == 0; ++i) {  // up to 60 s: a loaded machine starts slowly
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::string log = read_file(dir + "/log");
     auto at = log.find("dem: coupled_mass");
@@ -209,7 +209,12 @@ TEST(Lifecycle, SigtermStopsTheRunInOrder) {
                     {{"fault: none", "velocity: 0.0"}, {"duration: 0.5", "duration: 100.0"}});
   auto proc =
       start({bin("orchestrator"), "run", scene, "--out", dir + "/out", "--quiet"}, dir + "/log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Signal once the run is in its window loop (its plan is logged just before): a fixed sleep
+  // could signal a process still starting (under a sanitizer on a loaded machine that takes
+  // longer than 0.5 s), before its handler exists.
+  for (int i = 0; i < 600 && read_file(dir + "/log").find("windows of") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   ::kill(proc.pid, SIGTERM);
   EXPECT_EQ(proc.wait(), 143);
   auto r = report(dir + "/out");
