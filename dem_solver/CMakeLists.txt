@@ -9,6 +9,7 @@ add_library(dfb_dem_physics STATIC
   physics/integrator.cpp
   physics/world.cpp
   physics/world_forces.cpp
+  physics/world_nodes.cpp
   physics/checkpoint.cpp
   physics/generate.cpp
   physics/timestep.cpp

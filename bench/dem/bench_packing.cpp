@@ -60,7 +60,7 @@ std::unique_ptr<Packing> make_packing(std::size_t n) {
   const double l = side * a + kRmax;
   w.add_wall(Box{{0, 0, 0}, {l, l, 10.0}, true});
   pk->dt = recommend_time_step(w, 1.0, 0.02, false).dt;
-  for (int k = 0; k < kSettleSteps; ++k) w.step(pk->dt);
+  w.step_n(kSettleSteps, pk->dt);
   return pk;
 }
 
@@ -79,7 +79,7 @@ void BM_DenseStep(benchmark::State& state) {
   // CPU time of all threads, so the per-core rate can be read on a machine shared with others.
   const std::clock_t c0 = std::clock();
   for (auto _ : state) {
-    for (int k = 0; k < kStepsPerIteration; ++k) pk.world.step(pk.dt);
+    pk.world.step_n(kStepsPerIteration, pk.dt);
   }
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   const double psteps =

@@ -1,32 +1,36 @@
 #pragma once
 // Inline definitions of the contact-law parts (included by contact.hpp): the force loops in
-// world_forces.cpp call them per contact, so they must inline there.
+// world_forces.cpp call them per contact, so they must DFB_DEM_INLINE there.
 #include <algorithm>
 #include <cmath>
 
+// Forced: GCC otherwise keeps evaluate_contact out of line (a call per contact, its
+// arguments through memory); inlined, the loops fold the law's branches.
+#define DFB_DEM_INLINE [[gnu::always_inline]] inline
+
 namespace dfb::dem {
 
-inline double hertz_normal_force_k(const ContactLaw& law, double kappa, double overlap,
-                                   double overlap_rate) {
+DFB_DEM_INLINE double hertz_normal_force_k(const ContactLaw& law, double kappa, double overlap,
+                                           double overlap_rate) {
   const double s = std::sqrt(overlap);
   const double fn = kappa * (overlap * s + law.p.damping_a * s * overlap_rate);
   return std::max(fn, 0.0);
 }
 
-inline double hertz_normal_force(const ContactLaw& law, double r_eff, double overlap,
-                                 double overlap_rate) {
+DFB_DEM_INLINE double hertz_normal_force(const ContactLaw& law, double r_eff, double overlap,
+                                         double overlap_rate) {
   return hertz_normal_force_k(law, law.kappa(r_eff), overlap, overlap_rate);
 }
 
-inline Vec3 viscous_tangential_force(const ContactLaw& law, const Vec3& u_t, double fn) {
+DFB_DEM_INLINE Vec3 viscous_tangential_force(const ContactLaw& law, const Vec3& u_t, double fn) {
   const double ut = norm(u_t);
   if (ut <= 0.0) return {};
   const double f = std::min(law.p.shear_damping * ut, law.mu * fn);
   return u_t * (-f / ut);
 }
 
-inline Vec3 spring_tangential_force(const ContactLaw& law, const Vec3& n, const Vec3& u_t,
-                                    double fn, double dt, Vec3& zeta) {
+DFB_DEM_INLINE Vec3 spring_tangential_force(const ContactLaw& law, const Vec3& n, const Vec3& u_t,
+                                            double fn, double dt, Vec3& zeta) {
   // Keep the spring in the current tangent plane, conserving its length (the contact frame
   // rotates with the grain-node direction d).
   const double len = norm(zeta);
@@ -45,8 +49,8 @@ inline Vec3 spring_tangential_force(const ContactLaw& law, const Vec3& n, const 
   return z * (-f / lz2);
 }
 
-inline Vec3 rolling_torque(const ContactLaw& law, const Vec3& n, const Vec3& w_rel, double r_eff,
-                           double fn) {
+DFB_DEM_INLINE Vec3 rolling_torque(const ContactLaw& law, const Vec3& n, const Vec3& w_rel,
+                                   double r_eff, double fn) {
   const Vec3 w = w_rel - n * dot(w_rel, n);
   const double lw = norm(w);
   if (lw <= 0.0) return {};
@@ -54,8 +58,8 @@ inline Vec3 rolling_torque(const ContactLaw& law, const Vec3& n, const Vec3& w_r
   return w * (-m / lw);
 }
 
-inline ContactResult evaluate_contact(const ContactLaw& law, const ContactGeometry& g,
-                                      const ContactKinematics& k, double dt, Vec3* zeta) {
+DFB_DEM_INLINE ContactResult evaluate_contact(const ContactLaw& law, const ContactGeometry& g,
+                                              const ContactKinematics& k, double dt, Vec3* zeta) {
   const Vec3& n = g.n;
   // Velocity of i's surface point relative to j's at the contact point.
   const Vec3 v_rel = (k.v_i + cross(k.w_i, n * (-g.arm_i))) - (k.v_j + cross(k.w_j, n * g.arm_j));

@@ -130,17 +130,27 @@ std::vector<Vec3> World::node_forces() const {
 }
 
 void World::step(double dt) {
+  step_n(1, dt);
+}
+
+void World::step_n(std::uint64_t count, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::invalid_argument(range_message("World::step", "dt", dt, "(0, inf) s"));
+  if (count == 0) return;
   if (!primed_) {
     // Initial accelerations at t (no history is advanced: dt = 0, impulses unchanged).
-    forces_and_correct(0.0, false);
+    disp2_ = max_displacement2();
+    forces_and_correct(0.0, false, 0.0);
     primed_ = true;
   }
-  predict(cfg_.integrator, s_, dt);
-  forces_and_correct(dt, true);
-  time_ += dt;
-  ++steps_;
+  predict_all(dt);
+  for (std::uint64_t k = 0; k < count; ++k) {
+    // All but the last step also predict the next one (same dt) in their corrector pass; the
+    // state seen outside step_n is therefore always a corrected one.
+    forces_and_correct(dt, true, k + 1 < count ? dt : 0.0);
+    time_ += dt;
+    ++steps_;
+  }
 }
 
 void World::advance(double duration, double dt_max) {
@@ -148,8 +158,7 @@ void World::advance(double duration, double dt_max) {
     throw std::invalid_argument("World::advance: duration must be >= 0 and dt_max > 0");
   const auto n = static_cast<long>(std::ceil(duration / dt_max - 1e-9));
   if (n <= 0) return;
-  const double dt = duration / static_cast<double>(n);
-  for (long k = 0; k < n; ++k) step(dt);
+  step_n(static_cast<std::uint64_t>(n), duration / static_cast<double>(n));
 }
 
 void World::restore(const GrainState& s, const NodeSprings& springs, const NodeSet& nodes,

@@ -81,6 +81,10 @@ class World {
   std::vector<Vec3> node_forces() const;
 
   void step(double dt);
+  /// `count` steps of dt. Same result as calling step(dt) `count` times, bit for bit, but
+  /// faster: the predictor of each next step runs in the corrector pass of the step before
+  /// (one pass over the grain state per step instead of two).
+  void step_n(std::uint64_t count, double dt);
   /// n = ceil(duration / dt_max) equal sub-steps of duration / n.
   void advance(double duration, double dt_max);
 
@@ -107,12 +111,23 @@ class World {
  private:
   void rebuild_neighbours();
   bool needs_rebuild() const;
+  /// Predictor over all grains; records the largest displacement since the list was built.
+  void predict_all(double dt);
+  double max_displacement2() const;
   /// Forces at the current (predicted) state, then the corrector (or, when priming, only the
-  /// accelerations). dt advances the springs.
-  void forces_and_correct(double dt, bool apply_corrector);
-  void grain_grain_forces(double dt);
+  /// accelerations). dt advances the springs. predict_next > 0: also predicts each grain for
+  /// the next step of that length right after its corrector.
+  void forces_and_correct(double dt, bool apply_corrector, double predict_next);
   void node_forces_step(double dt);
-  void grain_loop(double dt, bool apply_corrector);
+  void build_partition(int threads);
+  /// Pair forces and per-grain pass over grains [b0, b1) (see world_forces.cpp).
+  struct SweepCounts {
+    std::size_t grain = 0, wall = 0;
+    double disp2 = 0.0;
+  };
+  /// corrector null: priming (accelerations only); next non-null: predict each grain after it.
+  SweepCounts sweep(int block, double dt, const StepFactors* corrector, const StepFactors* next);
+  std::size_t cross_pairs(int block, double dt);  ///< returns the touching count
   void rebuild_index();
 
   WorldConfig cfg_;
@@ -121,15 +136,27 @@ class World {
   GrainState s_;
   std::unordered_map<std::uint64_t, std::size_t> index_;
 
-  // neighbour list (rebuilt from the state; not part of a checkpoint)
+  // neighbour list (rebuilt from the state; not part of a checkpoint): pairs sorted by (i, j),
+  // row_start_[k] the first pair with i = k
   PairList pairs_;
+  std::vector<std::uint32_t> row_start_;
   std::vector<Vec3> x_at_build_;
   double skin_ = 0.0;
+  double disp2_ = 0.0;  // largest |x - x_at_build|^2, updated wherever x is predicted
   bool list_valid_ = false;
-  std::vector<std::uint32_t> inc_start_, inc_;  // per grain: 2*pair + side, partner order
   std::vector<double> pair_reff_, pair_kappa_;  // per pair, from the radii at rebuild
-  std::vector<Vec3> pf_, pti_, ptj_;
-  std::vector<unsigned char> touching_;
+  std::vector<double> inv_mass_, inv_inertia_;  // per grain, at rebuild
+  // per grain force and torque sums of the pass in progress
+  std::vector<Vec3> fsum_, tsum_;
+  // Thread partition: block b = grains [block_[b], block_[b+1]). Pairs whose j lies in a later
+  // block ("cross" pairs, c = 0..) are evaluated first and stored; cross_in_ lists, per grain
+  // (CSR cross_in_start_), the cross pairs arriving at it, in increasing partner order.
+  int part_threads_ = 0;
+  bool part_valid_ = false;
+  std::vector<std::size_t> block_;
+  std::vector<std::uint32_t> cross_pair_, cross_block_start_, cross_in_start_, cross_in_;
+  std::vector<Vec3> cross_f_, cross_ti_, cross_tj_;
+  std::vector<unsigned char> cross_touch_;
 
   // nodes and their springs
   NodeSet nodes_;

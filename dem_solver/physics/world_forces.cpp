@@ -1,6 +1,23 @@
-// Force evaluation of World: grain-grain pairs (computed once per pair, then gathered per grain
-// in partner order: deterministic and exactly action = -reaction), walls (per grain), nodes
-// (serial, in grain order, because they update the shared spring map and node impulses).
+// Force evaluation of World in one pass over the grains ("sweep"): grain k's pairs (k, j > k)
+// are evaluated and added to both grains' sums; once the sweep has passed k, every pair of k
+// has been counted (pairs with a < k came earlier), so k's node and wall forces are added, its
+// corrector runs and, inside step_n, its predictor for the next step. The state of a grain and
+// of its list partners (nearby in index when grains are spatially ordered) is thus touched
+// while in cache, and no per-pair results are stored.
+//
+// Summation order: grain k's sums start from its external load and receive its pair forces in
+// increasing partner index (the pairs (a, k) in a order, then (k, b) in b order), then node
+// forces, then walls; the same order whatever pairs (touching or not) the list holds, so
+// results do not depend on the rebuild schedule.
+//
+// Threads: grains are split into contiguous blocks, one per thread. Pairs whose partner lies in
+// a later block ("cross" pairs) are evaluated first and stored; after a barrier each thread
+// sweeps its block, starting each grain's sums with its external load plus the cross pairs
+// arriving from earlier blocks (partners of lower index than any in the block, in increasing
+// order). Every grain therefore sums the same values in the same order for any thread count:
+// results are bit-identical for 1, 2, ... threads.
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,14 +26,32 @@
 
 namespace dfb::dem {
 
-bool World::needs_rebuild() const {
-  if (!list_valid_ || x_at_build_.size() != s_.size()) return true;
+double World::max_displacement2() const {
+  if (x_at_build_.size() != s_.size()) return 0.0;
   const long n = static_cast<long>(s_.size());
   double worst = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
   for (long k = 0; k < n; ++k) worst = std::max(worst, norm2(s_.x[k] - x_at_build_[k]));
+  return worst;
+}
+
+bool World::needs_rebuild() const {
+  if (!list_valid_ || x_at_build_.size() != s_.size()) return true;
   // Two grains approaching each other by skin/2 each close the skin.
-  return 4.0 * worst >= skin_ * skin_;
+  return 4.0 * disp2_ >= skin_ * skin_;
+}
+
+void World::predict_all(double dt) {
+  const StepFactors f(dt);
+  const long n = static_cast<long>(s_.size());
+  const bool track = x_at_build_.size() == s_.size();
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
+  for (long k = 0; k < n; ++k) {
+    predict_one(cfg_.integrator, s_, static_cast<std::size_t>(k), f);
+    if (track) worst = std::max(worst, norm2(s_.x[k] - x_at_build_[k]));
+  }
+  disp2_ = worst;
 }
 
 void World::rebuild_neighbours() {
@@ -29,21 +64,19 @@ void World::rebuild_neighbours() {
     linked_cell_pairs(s_.x, s_.radius, skin_, pairs_);
   }
   x_at_build_ = s_.x;
+  disp2_ = 0.0;
   list_valid_ = true;
-  // Incidence lists: pairs are sorted by (i, j), so appending in pair order lists each grain's
-  // partners in increasing index order, whatever pairs (touching or not) the list holds.
+  part_valid_ = false;
   const std::size_t n = s_.size(), np = pairs_.size();
-  inc_start_.assign(n + 1, 0);
-  for (std::size_t p = 0; p < np; ++p) {
-    ++inc_start_[pairs_.i[p] + 1];
-    ++inc_start_[pairs_.j[p] + 1];
-  }
-  for (std::size_t k = 0; k < n; ++k) inc_start_[k + 1] += inc_start_[k];
-  inc_.resize(2 * np);
-  std::vector<std::uint32_t> fill(inc_start_.begin(), inc_start_.end() - 1);
-  for (std::size_t p = 0; p < np; ++p) {
-    inc_[fill[pairs_.i[p]]++] = static_cast<std::uint32_t>(2 * p);
-    inc_[fill[pairs_.j[p]]++] = static_cast<std::uint32_t>(2 * p + 1);
+  row_start_.assign(n + 1, 0);
+  for (std::size_t p = 0; p < np; ++p) ++row_start_[pairs_.i[p] + 1];
+  for (std::size_t k = 0; k < n; ++k) row_start_[k + 1] += row_start_[k];
+  // 1/m and 1/I as the force loop used to divide them (same bits), without a division per step.
+  inv_mass_.resize(n);
+  inv_inertia_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    inv_mass_[k] = 1.0 / s_.mass[k];
+    inv_inertia_[k] = 1.0 / s_.inertia[k];
   }
   pair_reff_.resize(np);
   pair_kappa_.resize(np);
@@ -52,190 +85,183 @@ void World::rebuild_neighbours() {
     pair_reff_[p] = ri * rj / (ri + rj);
     pair_kappa_[p] = laws_[0].kappa(pair_reff_[p]);
   }
-  pf_.resize(np);
-  pti_.resize(np);
-  ptj_.resize(np);
-  touching_.resize(np);
 }
 
-void World::grain_grain_forces(double dt) {
+void World::build_partition(int threads) {
+  const std::size_t n = s_.size(), nb = static_cast<std::size_t>(threads);
+  block_.resize(nb + 1);
+  for (std::size_t b = 0; b <= nb; ++b) block_[b] = n * b / nb;
+  cross_pair_.clear();
+  cross_block_start_.assign(nb + 1, 0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    cross_block_start_[b] = static_cast<std::uint32_t>(cross_pair_.size());
+    for (std::uint32_t p = row_start_[block_[b]]; p < row_start_[block_[b + 1]]; ++p)
+      if (pairs_.j[p] >= block_[b + 1]) cross_pair_.push_back(p);
+  }
+  cross_block_start_[nb] = static_cast<std::uint32_t>(cross_pair_.size());
+  // Arrivals per grain in cross order = pair order, i.e. increasing partner index.
+  const std::size_t nc = cross_pair_.size();
+  cross_in_start_.assign(n + 1, 0);
+  for (std::uint32_t p : cross_pair_) ++cross_in_start_[pairs_.j[p] + 1];
+  for (std::size_t k = 0; k < n; ++k) cross_in_start_[k + 1] += cross_in_start_[k];
+  cross_in_.resize(nc);
+  std::vector<std::uint32_t> fill(cross_in_start_.begin(), cross_in_start_.end() - 1);
+  for (std::size_t c = 0; c < nc; ++c)
+    cross_in_[fill[pairs_.j[cross_pair_[c]]]++] = static_cast<std::uint32_t>(c);
+  cross_f_.resize(nc);
+  cross_ti_.resize(nc);
+  cross_tj_.resize(nc);
+  cross_touch_.resize(nc);
+  part_threads_ = threads;
+  part_valid_ = true;
+}
+
+namespace {
+// The one evaluation of a grain-grain pair, shared by the cross and sweep paths so a pair gives
+// the same bits whichever path evaluates it. False: not touching.
+DFB_DEM_INLINE bool pair_contact(const ContactLaw& law, const GrainState& s, std::uint32_t i,
+                                 std::uint32_t j, double reff, double kappa, double dt,
+                                 ContactResult& r) {
+  const Vec3 d = s.x[i] - s.x[j];
+  const double ri = s.radius[i], rj = s.radius[j];
+  const double reach = ri + rj, dist2 = norm2(d);
+  if (dist2 >= reach * reach || dist2 <= 0.0) return false;
+  const double dist = std::sqrt(dist2);
+  const ContactGeometry g{d * (1.0 / dist), reach - dist, reff, ri, rj, kappa};
+  const ContactKinematics kin{s.v[i], s.w[i], s.v[j], s.w[j]};
+  r = evaluate_contact(law, g, kin, dt, nullptr);
+  return true;
+}
+}  // namespace
+
+std::size_t World::cross_pairs(int block, double dt) {
   const ContactLaw& law = laws_[0];
-  const long np = static_cast<long>(pairs_.size());
   std::size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count) if (np >= kParallelMin)
-  for (long p = 0; p < np; ++p) {
-    const std::uint32_t i = pairs_.i[p], j = pairs_.j[p];
-    const Vec3 d = s_.x[i] - s_.x[j];
-    const double ri = s_.radius[i], rj = s_.radius[j];
-    const double reach = ri + rj, dist2 = norm2(d);
-    if (dist2 >= reach * reach || dist2 <= 0.0) {
-      touching_[p] = 0;
-      continue;
-    }
-    const double dist = std::sqrt(dist2);
-    const ContactGeometry g{d * (1.0 / dist), reach - dist, pair_reff_[p], ri, rj, pair_kappa_[p]};
-    const ContactKinematics kin{s_.v[i], s_.w[i], s_.v[j], s_.w[j]};
-    const ContactResult r = evaluate_contact(law, g, kin, dt, nullptr);
-    pf_[p] = r.force;
-    pti_[p] = r.torque_i;
-    ptj_[p] = r.torque_j;
-    touching_[p] = 1;
+  for (std::uint32_t c = cross_block_start_[block]; c < cross_block_start_[block + 1]; ++c) {
+    const std::uint32_t p = cross_pair_[c];
+    ContactResult r;
+    cross_touch_[c] =
+        pair_contact(law, s_, pairs_.i[p], pairs_.j[p], pair_reff_[p], pair_kappa_[p], dt, r);
+    if (!cross_touch_[c]) continue;
+    cross_f_[c] = r.force;
+    cross_ti_[c] = r.torque_i;
+    cross_tj_[c] = r.torque_j;
     ++count;
   }
-  n_grain_contacts_ = count;
+  return count;
 }
 
-void World::node_forces_step(double dt) {
-  has_node_forces_ = false;
-  if (nodes_.id.empty()) {
-    springs_.clear();
-    return;
-  }
-  has_node_forces_ = true;
-  nf_.assign(s_.size(), Vec3{});
-  nt_.assign(s_.size(), Vec3{});
-  const ContactLaw& law = laws_[2];
-  const std::size_t m = nodes_.id.size(), n = s_.size();
-  // Node positions at the time of this force evaluation (end of the step being taken).
-  const double tau = time_ + dt - exchange_time_;
-  std::vector<Vec3> xn(m);
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (std::size_t a = 0; a < m; ++a) {
-    xn[a] = nodes_.x[a] + nodes_.v[a] * tau;
-    lo = {std::min(lo.x, xn[a].x), std::min(lo.y, xn[a].y), std::min(lo.z, xn[a].z)};
-    hi = {std::max(hi.x, xn[a].x), std::max(hi.y, xn[a].y), std::max(hi.z, xn[a].z)};
-  }
-  double rmax = 0.0;
-  for (double r : s_.radius) rmax = std::max(rmax, r);
-  // Bin the nodes in cells of edge 2 rmax (at least) over their bounding box.
-  const double h = std::max(2.0 * rmax, 1e-12);
-  long d[3];
-  for (int k = 0; k < 3; ++k) d[k] = static_cast<long>((hi[k] - lo[k]) / h) + 1;
-  while (static_cast<double>(d[0]) * static_cast<double>(d[1]) * static_cast<double>(d[2]) >
-         4.0 * static_cast<double>(m) + 64.0) {
-    for (int k = 0; k < 3; ++k) d[k] = std::max(1L, (d[k] + 1) / 2);
-  }
-  const double hx = (hi.x - lo.x) / static_cast<double>(d[0]) + 1e-300,
-               hy = (hi.y - lo.y) / static_cast<double>(d[1]) + 1e-300,
-               hz = (hi.z - lo.z) / static_cast<double>(d[2]) + 1e-300;
-  auto cell_of = [&](const Vec3& p, long c[3]) {
-    c[0] = std::clamp(static_cast<long>((p.x - lo.x) / hx), 0L, d[0] - 1);
-    c[1] = std::clamp(static_cast<long>((p.y - lo.y) / hy), 0L, d[1] - 1);
-    c[2] = std::clamp(static_cast<long>((p.z - lo.z) / hz), 0L, d[2] - 1);
-  };
-  const std::size_t ncell = static_cast<std::size_t>(d[0] * d[1] * d[2]);
-  std::vector<std::uint32_t> start(ncell + 1, 0), items(m), cidx(m);
-  for (std::size_t a = 0; a < m; ++a) {
-    long c[3];
-    cell_of(xn[a], c);
-    cidx[a] = static_cast<std::uint32_t>((c[2] * d[1] + c[1]) * d[0] + c[0]);
-    ++start[cidx[a] + 1];
-  }
-  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t a = 0; a < m; ++a) items[fill[cidx[a]]++] = static_cast<std::uint32_t>(a);
-  }
-  NodeSprings next;
-  std::vector<std::uint32_t> cand;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3& c = s_.x[k];
-    const double r = s_.radius[k];
-    if (c.x + r < lo.x || c.x - r > hi.x || c.y + r < lo.y || c.y - r > hi.y || c.z + r < lo.z ||
-        c.z - r > hi.z)
-      continue;
-    long c0[3], c1[3];
-    cell_of(c - Vec3{r, r, r}, c0);
-    cell_of(c + Vec3{r, r, r}, c1);
-    // Visit candidate nodes in increasing node index for a fixed summation order.
-    cand.clear();
-    for (long z = c0[2]; z <= c1[2]; ++z)
-      for (long y = c0[1]; y <= c1[1]; ++y)
-        for (long x = c0[0]; x <= c1[0]; ++x) {
-          const auto cc = static_cast<std::size_t>((z * d[1] + y) * d[0] + x);
-          for (std::uint32_t s = start[cc]; s < start[cc + 1]; ++s) cand.push_back(items[s]);
-        }
-    std::sort(cand.begin(), cand.end());
-    for (std::uint32_t a : cand) {
-      const Vec3 dv = c - xn[a];
-      const double dist2 = norm2(dv);
-      if (dist2 >= r * r || dist2 <= 0.0) continue;
-      const double dist = std::sqrt(dist2);
-      ContactGeometry g{dv * (1.0 / dist), r - dist, r, r, 0.0};
-      const ContactKinematics kin{s_.v[k], s_.w[k], nodes_.v[a], {}};
-      const NodeContactKey key{s_.id[k], nodes_.id[a]};
-      Vec3 zeta{};
-      if (auto it = springs_.find(key); it != springs_.end()) zeta = it->second;
-      const ContactResult res = evaluate_contact(law, g, kin, dt, &zeta);
-      next[key] = zeta;
-      nf_[k] += res.force;
-      nt_[k] += res.torque_i;
-      node_impulse_[a] -= res.force * dt;
+World::SweepCounts World::sweep(int block, double dt, const StepFactors* corrector,
+                                const StepFactors* next) {
+  const ContactLaw& law = laws_[0];
+  const ContactLaw& wlaw = laws_[1];
+  const std::size_t b0 = block_[block], b1 = block_[block + 1];
+  SweepCounts out;
+  std::uint32_t c = cross_block_start_[block];  // next cross pair met in this block
+  std::size_t started = b0;                     // grains [b0, started) have their sums begun
+  auto start_sums = [&](std::size_t q) {
+    Vec3 f = s_.ext_force[q], t = s_.ext_torque[q];
+    for (std::uint32_t e = cross_in_start_[q]; e < cross_in_start_[q + 1]; ++e) {
+      const std::uint32_t cc = cross_in_[e];
+      if (!cross_touch_[cc]) continue;
+      f -= cross_f_[cc];
+      t += cross_tj_[cc];
     }
-  }
-  springs_.swap(next);
-}
-
-// Per grain, in a fixed order: external load, pair forces (partner order), node forces, walls;
-// then the accelerations. One pass over the grains.
-void World::grain_loop(double dt, bool apply_corrector) {
-  const ContactLaw& law = laws_[1];
-  const long n = static_cast<long>(s_.size());
-  const bool walls = !walls_.empty();
-  std::size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count) if (n >= kParallelMin)
-  for (long k = 0; k < n; ++k) {
-    Vec3 f = s_.ext_force[k], t = s_.ext_torque[k];
-    for (std::uint32_t e = inc_start_[k]; e < inc_start_[k + 1]; ++e) {
-      const std::uint32_t p = inc_[e] >> 1;
-      if (!touching_[p]) continue;
-      if ((inc_[e] & 1u) == 0) {
-        f += pf_[p];
-        t += pti_[p];
-      } else {
-        f -= pf_[p];
-        t += ptj_[p];
+    fsum_[q] = f;
+    tsum_[q] = t;
+  };
+  for (std::size_t k = b0; k < b1; ++k) {
+    const std::uint32_t r0 = row_start_[k], r1 = row_start_[k + 1];
+    std::size_t need = k + 1;  // k and its in-block partners must have their sums begun
+    if (r1 > r0) need = std::max(need, std::min<std::size_t>(pairs_.j[r1 - 1] + 1, b1));
+    while (started < need) start_sums(started++);
+    Vec3 f = fsum_[k], t = tsum_[k];
+    for (std::uint32_t p = r0; p < r1; ++p) {
+      const std::uint32_t j = pairs_.j[p];
+      if (j >= b1) {  // cross pair, evaluated before the sweep
+        const std::uint32_t cc = c++;
+        if (!cross_touch_[cc]) continue;
+        f += cross_f_[cc];
+        t += cross_ti_[cc];
+        continue;
       }
+      ContactResult r;
+      if (!pair_contact(law, s_, static_cast<std::uint32_t>(k), j, pair_reff_[p], pair_kappa_[p],
+                        dt, r))
+        continue;
+      f += r.force;
+      t += r.torque_i;
+      fsum_[j] -= r.force;
+      tsum_[j] += r.torque_j;
+      ++out.grain;
     }
     if (has_node_forces_) {
       f += nf_[k];
       t += nt_[k];
     }
-    if (walls) {
-      const double r = s_.radius[k];
-      for (const Wall& w : walls_) {
-        WallContacts wc;
-        wall_contacts(w, s_.x[k], r, wc);
-        for (int c = 0; c < wc.size; ++c) {
-          const WallContact con = wc[c];
-          const ContactGeometry g{con.normal, con.overlap, r, r, 0.0};
-          const ContactKinematics kin{s_.v[k], s_.w[k], {}, {}};
-          const ContactResult res = evaluate_contact(law, g, kin, dt, nullptr);
-          f += res.force;
-          t += res.torque_i;
-          ++count;
-        }
+    const double rad = s_.radius[k];
+    for (const Wall& w : walls_) {
+      WallContacts wc;
+      wall_contacts(w, s_.x[k], rad, wc);
+      for (int q = 0; q < wc.size; ++q) {
+        const ContactGeometry g{wc[q].normal, wc[q].overlap, rad, rad, 0.0};
+        const ContactKinematics kin{s_.v[k], s_.w[k], {}, {}};
+        const ContactResult res = evaluate_contact(wlaw, g, kin, dt, nullptr);
+        f += res.force;
+        t += res.torque_i;
+        ++out.wall;
       }
     }
-    const Vec3 acc = f * (1.0 / s_.mass[k]) + cfg_.gravity;
-    const Vec3 ang = t * (1.0 / s_.inertia[k]);
-    // Grain k's own state is no longer read by anyone in this pass (pair and node forces are
-    // done), so its corrector can run here, saving a pass over the state.
-    if (apply_corrector) {
-      correct_one(cfg_.integrator, s_, static_cast<std::size_t>(k), acc, ang, dt);
-    } else {
+    const Vec3 acc = f * inv_mass_[k] + cfg_.gravity;
+    const Vec3 ang = t * inv_inertia_[k];
+    if (corrector == nullptr) {
       s_.a[k] = acc;
       s_.dw[k] = ang;
+      continue;
+    }
+    correct_one(cfg_.integrator, s_, k, acc, ang, *corrector);
+    if (next != nullptr) {
+      predict_one(cfg_.integrator, s_, k, *next);
+      out.disp2 = std::max(out.disp2, norm2(s_.x[k] - x_at_build_[k]));
     }
   }
-  n_wall_contacts_ = count;
+  return out;
 }
 
-void World::forces_and_correct(double dt, bool apply_corrector) {
+void World::forces_and_correct(double dt, bool apply_corrector, double predict_next) {
   if (needs_rebuild()) rebuild_neighbours();
-  grain_grain_forces(dt);
+  const std::size_t n = s_.size();
+  const int threads =
+      n >= static_cast<std::size_t>(kParallelMin) ? std::max(1, omp_get_max_threads()) : 1;
+  if (!part_valid_ || part_threads_ != threads) build_partition(threads);
   node_forces_step(dt);
-  grain_loop(dt, apply_corrector);
+  fsum_.resize(n);
+  tsum_.resize(n);
+  std::size_t grain = 0, wall = 0;
+  double disp2 = 0.0;
+  // Factors only for steps that run (dt = 0 when priming: no corrector).
+  const StepFactors fc(apply_corrector ? dt : 1.0), fp(predict_next > 0.0 ? predict_next : 1.0);
+  const StepFactors* corrector = apply_corrector ? &fc : nullptr;
+  const StepFactors* next = predict_next > 0.0 ? &fp : nullptr;
+#pragma omp parallel num_threads(threads) if (threads > 1) reduction(+ : grain, wall) \
+    reduction(max : disp2)
+  {
+    // Blocks are dealt round-robin, so fewer threads than blocks (dynamic teams) still work.
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    for (int b = t; b < threads; b += nt) {
+      grain += cross_pairs(b, dt);
+    }
+#pragma omp barrier
+    for (int b = t; b < threads; b += nt) {
+      const SweepCounts sc = sweep(b, dt, corrector, next);
+      grain += sc.grain;
+      wall += sc.wall;
+      disp2 = std::max(disp2, sc.disp2);
+    }
+  }
+  n_grain_contacts_ = grain;
+  n_wall_contacts_ = wall;
+  if (predict_next > 0.0) disp2_ = disp2;
 }
 
 }  // namespace dfb::dem
