@@ -72,7 +72,8 @@ class DemSolver : public participant::Solver {
       w.begin_exchange(nodes);
     }
     // Exactly `steps` equal steps: the time of each comes from integers via the interval.
-    for (std::uint32_t s = 0; s < iv.steps; ++s) w.step(iv.dt());
+    // step_n gives the bits of `steps` calls of step(), in one pass over the grains per step.
+    w.step_n(iv.steps, iv.dt());
     if (auto d = check_divergence(w, limits_, std::nan("")))
       throw SolverError(d->message, d->criterion);
     if (in.has_nodes) {
@@ -85,6 +86,7 @@ class DemSolver : public participant::Solver {
         out.node_loads.force.insert(out.node_loads.force.end(), {f.x, f.y, f.z});
       }
     }
+    if (iv.exchange + 1 == iv.exchanges) drop_outside();
     if (to_lbm_ && iv.exchange + 1 == iv.exchanges) {
       out.has_grains = true;
       fill_grains(out.grains);
@@ -105,7 +107,8 @@ class DemSolver : public participant::Solver {
              {"grain_contacts", static_cast<double>(w.grain_contact_count())},
              {"wall_contacts", static_cast<double>(w.wall_contact_count())},
              {"barrier_contacts", static_cast<double>(w.node_contact_count())},
-             {"max_overlap_ratio", peak.ratio}}};
+             {"max_overlap_ratio", peak.ratio},
+             {"grains_outside", static_cast<double>(outside_)}}};
   }
 
   std::vector<std::string> write_checkpoint(const std::string& dir) override {
@@ -120,6 +123,7 @@ class DemSolver : public participant::Solver {
     s.reals["spring_zeta"] = cp.spring_zeta;
     s.reals["node_data"] = cp.node_data;
     s.reals["time"] = {cp.time, cp.exchange_time};
+    s.integers["grains_outside"] = {outside_};
     s.attributes["program"] = "dem_solver";
     io::write_state(dir + "/dem.h5", s);
     return {"dem.h5"};
@@ -140,6 +144,8 @@ class DemSolver : public participant::Solver {
       cp.node_data = s.reals.at("node_data");
       cp.time = s.reals.at("time").at(0);
       cp.exchange_time = s.reals.at("time").at(1);
+      const auto out = s.integers.find("grains_outside");  // absent in older checkpoints
+      outside_ = out == s.integers.end() || out->second.empty() ? 0 : out->second[0];
       restore_checkpoint(sw_->world, cp);
     } catch (const std::exception& e) {
       throw SolverError(std::string("unusable DEM checkpoint: ") + e.what(), dir + "/dem.h5");
@@ -147,6 +153,17 @@ class DemSolver : public participant::Solver {
   }
 
  private:
+  // Grains that left the keep box (the fluid's lattice) are removed at the end of the window,
+  // before the LBM is sent the grains: they would only cost contact tests and lattice mapping
+  // out there. Counted in the figure grains_outside (total since the start, checkpointed).
+  void drop_outside() {
+    if (!sw_->keep_box) return;
+    const std::vector<std::uint64_t> ids = grains_outside(sw_->world, *sw_->keep_box);
+    if (ids.empty()) return;
+    sw_->world.remove_grains(ids);
+    outside_ += ids.size();
+  }
+
   participant::TimeStep time_step() const {
     try {
       auto ts =
@@ -211,6 +228,7 @@ class DemSolver : public participant::Solver {
   participant::TimeStep step_;
   DivergenceLimits limits_;
   bool with_nodes_ = false, to_lbm_ = false;
+  std::uint64_t outside_ = 0;  // grains removed by drop_outside since the start
 };
 
 }  // namespace

@@ -43,7 +43,7 @@ SceneWorld build_world(const scene::Node& root, std::mt19937_64& rng) {
   cfg.integrator =
       grains.string("integrator") == "verlet" ? Integrator::kVelocityVerlet : Integrator::kGear5;
   SceneWorld sw{World(cfg), grains.number("impact_speed"), grains.number("time_step_safety"),
-                grains.number("max_overlap_ratio")};
+                grains.number("max_overlap_ratio"), std::nullopt};
 
   std::vector<GrainInit> init;
   const double density = grains.number("density");
@@ -118,6 +118,10 @@ SceneWorld build_world(const scene::Node& root, std::mt19937_64& rng) {
     sw.world.add_grains(init);
   } catch (const std::invalid_argument& err) {
     throw SceneError(fmt::format("{}: {}", grains.where(), err.what()));
+  }
+  if (root.has("fluid")) {
+    const auto fluid = root.section("fluid");
+    sw.keep_box = Box{v3(fluid.vec3("domain_min")), v3(fluid.vec3("domain_max")), true};
   }
   return sw;
 }

@@ -2,6 +2,7 @@
 // grains (generated and listed). Scene errors name the file, line and key.
 #pragma once
 
+#include <optional>
 #include <random>
 
 #include "dem_solver/physics/world.hpp"
@@ -15,6 +16,9 @@ namespace dfb::dem {
 struct SceneWorld {
   World world;
   double impact_speed = 0, time_step_safety = 0, max_overlap_ratio = 0;
+  /// Grains whose centre leaves this box are removed (figure grains_outside): the lattice
+  /// domain when the scene has a fluid; none for a dry scene.
+  std::optional<Box> keep_box;
 };
 
 SceneWorld build_world(const scene::Node& root, std::mt19937_64& rng);

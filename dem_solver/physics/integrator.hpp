@@ -34,11 +34,12 @@ void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
              const std::vector<Vec3>& ang_acc, double dt);
 
 // Per-grain kernels of predict() and correct(), inline because World fuses them into its
-// force pass (the corrector of one step and the predictor of the next).
+// force pass (the corrector of one step and the predictor of the next); forced inline, as GCC
+// keeps them out of line otherwise (a call per grain, arguments through memory).
 
 // Taylor predictor on unscaled derivatives (so dt may change between steps).
-inline void gear_predict(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4, const Vec3& r5,
-                         const StepFactors& f) {
+[[gnu::always_inline]] inline void gear_predict(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4,
+                                                const Vec3& r5, const StepFactors& f) {
   const double h = f.h, h2 = f.p2, h3 = f.p3, h4 = f.p4, h5 = f.p5;
   r0 += r1 * h + r2 * h2 + r3 * h3 + r4 * h4 + r5 * h5;
   r1 += r2 * h + r3 * h2 + r4 * h3 + r5 * h4;
@@ -48,8 +49,8 @@ inline void gear_predict(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4, const
 }
 
 // Corrector on unscaled derivatives: with r_k = h^k/k! d^k x, delta r_k = c_k delta r_2.
-inline void gear_correct(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4, Vec3& r5,
-                         const Vec3& acc, const StepFactors& f) {
+[[gnu::always_inline]] inline void gear_correct(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4,
+                                                Vec3& r5, const Vec3& acc, const StepFactors& f) {
   const Vec3 da = acc - r2;
   r0 += da * f.c0;
   r1 += da * f.c1;
@@ -59,7 +60,8 @@ inline void gear_correct(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4, Vec3&
   r5 += da * f.c5;
 }
 
-inline void predict_one(Integrator kind, GrainState& s, std::size_t k, const StepFactors& f) {
+[[gnu::always_inline]] inline void predict_one(Integrator kind, GrainState& s, std::size_t k,
+                                               const StepFactors& f) {
   if (kind == Integrator::kGear5) {
     gear_predict(s.x[k], s.v[k], s.a[k], s.x3[k], s.x4[k], s.x5[k], f);
     gear_predict(s.phi[k], s.w[k], s.dw[k], s.phi3[k], s.phi4[k], s.phi5[k], f);
@@ -71,8 +73,9 @@ inline void predict_one(Integrator kind, GrainState& s, std::size_t k, const Ste
   s.w[k] += s.dw[k] * f.half_h;
 }
 
-inline void correct_one(Integrator kind, GrainState& s, std::size_t k, const Vec3& acc,
-                        const Vec3& ang_acc, const StepFactors& f) {
+[[gnu::always_inline]] inline void correct_one(Integrator kind, GrainState& s, std::size_t k,
+                                               const Vec3& acc, const Vec3& ang_acc,
+                                               const StepFactors& f) {
   if (kind == Integrator::kGear5) {
     gear_correct(s.x[k], s.v[k], s.a[k], s.x3[k], s.x4[k], s.x5[k], acc, f);
     gear_correct(s.phi[k], s.w[k], s.dw[k], s.phi3[k], s.phi4[k], s.phi5[k], ang_acc, f);

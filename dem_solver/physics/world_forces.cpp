@@ -117,6 +117,8 @@ void World::build_partition(int threads) {
 }
 
 namespace {
+constexpr std::uint32_t kChunk = 32;        // pairs tested at once in the sweep
+constexpr std::uint32_t kCross = 1u << 31;  // marks a cross-pair slot in the sweep's hit list
 // The one evaluation of a grain-grain pair, shared by the cross and sweep paths so a pair gives
 // the same bits whichever path evaluates it. False: not touching.
 DFB_DEM_INLINE bool pair_contact(const ContactLaw& law, const GrainState& s, std::uint32_t i,
@@ -176,24 +178,44 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
     if (r1 > r0) need = std::max(need, std::min<std::size_t>(pairs_.j[r1 - 1] + 1, b1));
     while (started < need) start_sums(started++);
     Vec3 f = fsum_[k], t = tsum_[k];
-    for (std::uint32_t p = r0; p < r1; ++p) {
-      const std::uint32_t j = pairs_.j[p];
-      if (j >= b1) {  // cross pair, evaluated before the sweep
-        const std::uint32_t cc = c++;
-        if (!cross_touch_[cc]) continue;
-        f += cross_f_[cc];
-        t += cross_ti_[cc];
-        continue;
+    // In chunks: first which pairs touch, without a branch per pair (touching or not is a coin
+    // toss for the branch predictor), then the law for those, in pair order.
+    const Vec3 xk = s_.x[k];
+    const double rk = s_.radius[k];
+    for (std::uint32_t q0 = r0; q0 < r1; q0 += kChunk) {
+      const std::uint32_t q1 = std::min(r1, q0 + kChunk);
+      std::uint32_t hit[kChunk];
+      std::uint32_t m = 0;
+      for (std::uint32_t p = q0; p < q1; ++p) {
+        const std::uint32_t j = pairs_.j[p];
+        bool touch;
+        if (j >= b1) {  // cross pair, evaluated before the sweep
+          touch = cross_touch_[c] != 0;
+          hit[m] = kCross | c++;
+        } else {
+          const double reach = rk + s_.radius[j], dist2 = norm2(xk - s_.x[j]);
+          touch = !((dist2 >= reach * reach) | (dist2 <= 0.0));  // as in pair_contact
+          hit[m] = p;
+        }
+        m += touch ? 1u : 0u;
       }
-      ContactResult r;
-      if (!pair_contact(law, s_, static_cast<std::uint32_t>(k), j, pair_reff_[p], pair_kappa_[p],
-                        dt, r))
-        continue;
-      f += r.force;
-      t += r.torque_i;
-      fsum_[j] -= r.force;
-      tsum_[j] += r.torque_j;
-      ++out.grain;
+      for (std::uint32_t e = 0; e < m; ++e) {
+        if (hit[e] & kCross) {
+          const std::uint32_t cc = hit[e] & ~kCross;
+          f += cross_f_[cc];
+          t += cross_ti_[cc];
+          continue;
+        }
+        const std::uint32_t p = hit[e], j = pairs_.j[p];
+        ContactResult r;
+        pair_contact(law, s_, static_cast<std::uint32_t>(k), j, pair_reff_[p], pair_kappa_[p], dt,
+                     r);
+        f += r.force;
+        t += r.torque_i;
+        fsum_[j] -= r.force;
+        tsum_[j] += r.torque_j;
+        ++out.grain;
+      }
     }
     if (has_node_forces_) {
       f += nf_[k];
