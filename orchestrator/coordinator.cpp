@@ -179,7 +179,7 @@ class Run {
     if (options_.record) {
       fs::create_directories(report_.out_dir + "/trace");
       try {
-        peers_->record_to(report_.out_dir + "/trace");
+        peers_->record_to(report_.out_dir + "/trace", options_.record_compress);
       } catch (const std::runtime_error& e) {
         throw RunFailure(e.what());
       }
@@ -255,9 +255,7 @@ class Run {
     // Wall-time accounting covers the window loop only (start-up is reported as wall time).
     for (const auto& role : peers_->roles()) peers_->at(role).timing = Timing{};
     loop_started_ = Clock::now();
-    for (const char* f : {"barrier_force", "barrier_force_x", "barrier_force_y", "barrier_force_z"})
-      series_.set_unit(f, "N");
-    series_.set_unit("stable_dt", "s");
+    set_series_units(series_);
     auto t0 = Clock::now();
     WindowLoop wl(*peers_, plan_, roles_.lbm, roles_.dem, roles_.shell, timeout_, g_stop_signal);
     wl.set_initial(state_.initial);
@@ -297,9 +295,12 @@ class Run {
     progress.finish(plan_.windows, plan_.end_time());
     report_.loop_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     report_.final_figures = wl.last_figures();
-    if (options_.record && plan_.windows > first)
-      report_.trace_bytes_per_window =
-          static_cast<double>(peers_->trace_bytes()) / static_cast<double>(plan_.windows - first);
+    if (options_.record && plan_.windows > first) {
+      const auto n = static_cast<double>(plan_.windows - first);
+      report_.trace_bytes_per_window = static_cast<double>(peers_->trace_bytes()) / n;
+      report_.trace_message_bytes_per_window = static_cast<double>(peers_->message_bytes()) / n;
+      report_.trace_compressed = options_.record_compress;
+    }
   }
 
   // RUN_DIR/run.json: what `resume` needs to relaunch the run.

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -58,6 +59,14 @@ std::array<double, 3> gravity_vector(const Node& root) {
   return {m * std::sin(a), 0.0, -m * std::cos(a)};
 }
 
+std::optional<double> retention_x(const Node& root) {
+  if (!root.has("barrier")) return std::nullopt;
+  const Node b = root.section("barrier");
+  if (!b.has("retention_x") && b.section("mesh").string("type") == "half_disc")
+    return b.section("mesh").vec3("center")[0];
+  return b.number("retention_x");
+}
+
 Node Scene::root() const {
   return Node(data_, std::make_shared<const YAML::Node>(data_->root), "", "");
 }
@@ -96,6 +105,12 @@ const Key& declared(const std::string& schema_path, Type type) {
 
 bool Node::has(const std::string& key) const {
   return yaml_ && yaml_->IsMap() && (*yaml_)[key].IsDefined() && !(*yaml_)[key].IsNull();
+}
+
+std::string Node::file_path(const std::string& key) const {
+  std::filesystem::path p = string(key);
+  if (p.empty() || p.is_absolute()) return p.string();
+  return (std::filesystem::path(data_->file).parent_path() / p).string();
 }
 
 std::string Node::where(const std::string& key) const {

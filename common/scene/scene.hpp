@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ class Node {
   std::int64_t integer(const std::string& key) const;
   bool boolean(const std::string& key) const;
   std::string string(const std::string& key) const;  // also for choice keys
+  // A string key naming a file: relative paths are taken from the scene file's folder.
+  std::string file_path(const std::string& key) const;
   std::array<double, 3> vec3(const std::string& key) const;
   Node section(const std::string& key) const;  // an absent section gives defaults
   std::vector<Node> list(const std::string& key) const;
@@ -52,6 +55,11 @@ class Node {
 // The gravity vector of a scene, in the channel frame (x downhill): g (sin a, 0, -cos a) from
 // gravity.magnitude and gravity.slope_deg. The one place that rule is written.
 std::array<double, 3> gravity_vector(const Node& root);
+
+// The x of the plane across the channel upstream of which material counts as retained by the
+// barrier (barrier.retention_x; for a half disc without it, the disc's plane); none without a
+// barrier. The one place that rule is written (the LBM and DEM report their retained masses).
+std::optional<double> retention_x(const Node& root);
 
 class Scene {
  public:

@@ -193,7 +193,11 @@ void declare_walls(Builder& b) {
   b.list("walls",
          "Rigid walls of the channel: contact surfaces for the grains and, voxelized on the "
          "lattice, no-slip walls for the fluid.");
-  b.choice("walls[].type", std::nullopt, {"plane", "box", "cylinder"}, "Kind of wall.");
+  b.choice("walls[].type", std::nullopt, {"plane", "box", "cylinder", "mesh"}, "Kind of wall.");
+  b.str("walls[].file", "",
+        "Triangle mesh (type mesh): an OBJ or STL (ASCII or binary) file, relative to the scene "
+        "file's folder. Grains touch its surface from either side; for the fluid it must be "
+        "closed (it encloses the solid, which is voxelized).");
   b.vec3("walls[].point", "m", "[0, 0, 0]", "A point of the plane, or of the cylinder's axis.");
   b.vec3("walls[].normal", "", "[0, 0, 1]", "Plane normal, pointing to the side grains live on.");
   b.vec3("walls[].min", "m", "[0, 0, 0]", "Lower corner (box).");
@@ -276,6 +280,11 @@ void declare_barrier(Builder& b) {
             "static: load increments of the first (self-weight) equilibrium; an exchange whose "
             "Newton iterations fail is retried with its load change split into up to this many "
             "increments.");
+  b.num("barrier.retention_x", "m", "0", Range{},
+        "x of the plane across the channel upstream of which (x below it) grains and fluid count "
+        "as retained (series dem/retained_grain_mass, lbm/retained_fluid_mass, "
+        "orchestrator/retained_mass); without it a half disc uses its own plane, "
+        "barrier.mesh.center's x.");
   b.num("barrier.mass_damping", "1/s", "0", kNonNegative,
         "Rayleigh mass-proportional damping alpha of the shell (force alpha M v); explicit "
         "and implicit.");
