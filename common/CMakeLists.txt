@@ -10,7 +10,7 @@ add_library(dfb_scene STATIC scene/schema.cpp scene/scene_keys.cpp scene/scene.c
 target_link_libraries(dfb_scene PUBLIC dfb_common_base PRIVATE yaml-cpp dfb_warnings)
 
 add_library(dfb_geometry STATIC geometry/triangle_mesh.cpp)
-target_link_libraries(dfb_geometry PUBLIC dfb_common_base PRIVATE dfb_warnings)
+target_link_libraries(dfb_geometry PUBLIC dfb_common_base PRIVATE dfb_scene dfb_warnings)
 
 add_library(dfb_protocol STATIC transport/socket.cpp protocol/envelope.cpp protocol/payload.cpp)
 target_link_libraries(dfb_protocol PUBLIC dfb_common_base dfb_proto PRIVATE PkgConfig::ZMQ

@@ -5,7 +5,7 @@ target_link_libraries(dfb_substitute_options PUBLIC dfb_common_base
 
 add_library(dfb_substitute_geometry STATIC geometry.cpp)
 target_include_directories(dfb_substitute_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dfb_substitute_geometry PUBLIC dfb_common_base PRIVATE dfb_warnings)
+target_link_libraries(dfb_substitute_geometry PUBLIC dfb_common_base PRIVATE dfb_geometry dfb_warnings)
 
 # Substitutes: real executables speaking the protocol, to stand in for a solver.
 add_executable(rigid_barrier rigid_barrier.cpp)

@@ -3,11 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "common/error/error.hpp"
+#include "common/geometry/triangle_mesh.hpp"
 
 namespace dfb::substitutes {
 
@@ -61,36 +60,17 @@ data::ContactNodes mesh_nodes(const std::vector<double>& xyz,
 }
 
 data::ContactNodes obj_nodes(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(fmt::format("{}: cannot open the OBJ file", path));
-  std::vector<double> xyz;
-  std::vector<std::array<std::size_t, 3>> triangles;
-  int line_no = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++line_no;
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    if (tag == "v") {
-      double x, y, z;
-      if (!(words >> x >> y >> z))
-        throw SceneError(
-            fmt::format("{}:{}: a vertex needs three numbers: '{}'", path, line_no, line));
-      xyz.insert(xyz.end(), {x, y, z});
-    } else if (tag == "f") {
-      std::vector<std::size_t> v;
-      for (std::string w; words >> w;) {
-        long idx = std::stol(w.substr(0, w.find('/')));
-        if (idx < 1 || static_cast<std::size_t>(idx) > xyz.size() / 3)
-          throw SceneError(fmt::format("{}:{}: face refers to vertex {} of {}", path, line_no, idx,
-                                       xyz.size() / 3));
-        v.push_back(static_cast<std::size_t>(idx - 1));
-      }
-      for (std::size_t k = 1; k + 1 < v.size(); ++k) triangles.push_back({v[0], v[k], v[k + 1]});
-    }
+  geometry::TriangleMesh m;
+  try {
+    m = geometry::read_triangle_mesh(path, /*points_only=*/true);  // a single contact point is fine
+  } catch (const std::runtime_error& e) {
+    throw SceneError(e.what());
   }
-  if (xyz.empty()) throw SceneError(fmt::format("{}: no vertices ('v x y z' lines)", path));
-  return mesh_nodes(xyz, triangles);
+  std::vector<double> xyz;
+  for (const auto& v : m.vertices) xyz.insert(xyz.end(), v.begin(), v.end());
+  std::vector<std::array<std::size_t, 3>> tris;
+  for (const auto& t : m.triangles) tris.push_back({t[0], t[1], t[2]});
+  return mesh_nodes(xyz, tris);
 }
 
 }  // namespace dfb::substitutes

@@ -15,9 +15,9 @@ namespace dfb::substitutes {
 // spacing/2). Normals point upstream (-x). Ids are 1, 2, 3, ... in row order.
 data::ContactNodes half_disc(const std::array<double, 3>& center, double radius, double spacing);
 
-// Vertices of an OBJ file ("v x y z" lines; ids = 1-based vertex index), with area-weighted
-// vertex normals from its faces ("f a b c ...", fan-triangulated). Throws SceneError naming the
-// file and line of a malformed line.
+// Vertices of an OBJ (or STL) file, read by common/geometry (ids = 1-based vertex index), with
+// area-weighted vertex normals from its faces; faces are optional (a single contact point).
+// Throws SceneError naming the file and line of a malformed line.
 data::ContactNodes obj_nodes(const std::string& path);
 
 // Nodes of a triangle mesh (3 coordinates per node), ids 1, 2, 3, ..., with area-weighted unit

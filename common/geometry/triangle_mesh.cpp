@@ -11,6 +11,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/error/error.hpp"
+#include "common/scene/scene.hpp"
+
 namespace dfb::geometry {
 namespace {
 
@@ -115,7 +118,7 @@ TriangleMesh read_stl_binary(const std::string& bytes, const std::string& path) 
 
 }  // namespace
 
-TriangleMesh read_triangle_mesh(const std::string& path) {
+TriangleMesh read_triangle_mesh(const std::string& path, bool points_only) {
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -142,8 +145,19 @@ TriangleMesh read_triangle_mesh(const std::string& path) {
   } else {
     fail(path + ": unknown mesh format (allowed: .obj, .stl)");
   }
-  if (m.triangles.empty()) fail(path + ": the mesh has no triangles");
+  if (m.vertices.empty()) fail(path + ": the mesh has no vertices");
+  if (m.triangles.empty() && !points_only) fail(path + ": the mesh has no triangles");
   return m;
+}
+
+TriangleMesh read_scene_mesh(const scene::Node& item) {
+  if (item.string("file").empty())
+    throw SceneError(item.where("file") + ": a mesh file (OBJ or STL) is needed here");
+  try {
+    return read_triangle_mesh(item.file_path("file"));
+  } catch (const std::runtime_error& e) {
+    throw SceneError(item.where("file") + ": " + e.what());
+  }
 }
 
 bool is_closed(const TriangleMesh& mesh) {

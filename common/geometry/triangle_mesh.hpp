@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace dfb::scene {
+class Node;
+}
+
 namespace dfb::geometry {
 
 struct TriangleMesh {
@@ -17,8 +21,13 @@ struct TriangleMesh {
 
 // Reads an .obj or .stl file (by extension, case-insensitive). Throws std::runtime_error naming
 // the file (and the line, for text formats) of anything malformed, and for a mesh without
-// triangles. STL vertices are merged where their coordinates are equal.
-TriangleMesh read_triangle_mesh(const std::string& path);
+// vertices or (unless points_only) without triangles. STL vertices are merged where their
+// coordinates are equal.
+TriangleMesh read_triangle_mesh(const std::string& path, bool points_only = false);
+
+// The mesh named by the `file` key of a scene item (walls[] of type mesh), relative to the scene
+// file; every error is a SceneError naming the file, line and key.
+TriangleMesh read_scene_mesh(const scene::Node& item);
 
 // True when every edge is shared by exactly two triangles (a closed surface, which encloses a
 // solid that can be voxelized).

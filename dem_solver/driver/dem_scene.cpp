@@ -20,14 +20,7 @@ Vec3 v3(const std::array<double, 3>& a) {
 Wall make_wall(const scene::Node& w) {
   const std::string type = w.string("type");
   if (type == "mesh") {
-    if (w.string("file").empty())
-      throw SceneError(w.where("file") + ": a mesh wall needs an OBJ or STL file");
-    geometry::TriangleMesh m;
-    try {
-      m = geometry::read_triangle_mesh(w.file_path("file"));
-    } catch (const std::runtime_error& e) {
-      throw SceneError(w.where("file") + ": " + e.what());
-    }
+    const geometry::TriangleMesh m = geometry::read_scene_mesh(w);
     TriMesh t;
     for (const auto& v : m.vertices) t.vertices.push_back({v[0], v[1], v[2]});
     t.triangles = m.triangles;

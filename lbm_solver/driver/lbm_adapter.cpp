@@ -188,17 +188,17 @@ class LbmSolver : public participant::Solver {
     }
     // The weight of the fluid each grain covers, subtracted from its load (see the top).
     const State& st = solver_->state();
-    map_grains(st.grid, st.flag, solver_->units(), grains_, map_);
+    const GrainMap& map = solver_->grain_map();
     covered_mass_.assign(grains_.size(), 0.0);
     std::vector<int> slots(grains_.size(), 0);
     const std::size_t n = st.grid.cells();
-    for (std::size_t k = 0; k < map_.cell.size(); ++k) {
-      const std::size_t c = map_.cell[k];
-      ++slots[map_.grain[k]];
+    for (std::size_t k = 0; k < map.cell.size(); ++k) {
+      const std::size_t c = map.cell[k];
+      ++slots[map.grain[k]];
       if (st.flag[c] != Cell::kLiquid && st.flag[c] != Cell::kInterface) continue;
       double rho = 0;
       for (int q = 0; q < kQ; ++q) rho += st.f[q * n + c];
-      covered_mass_[map_.grain[k]] += rho;
+      covered_mass_[map.grain[k]] += rho;
     }
     unresolved_ = 0;
     for (std::size_t i = 0; i < grains_.size(); ++i) {
@@ -261,7 +261,6 @@ class LbmSolver : public participant::Solver {
   std::optional<double> retention_x_;
   std::string output_dir_;
   std::vector<GrainState> grains_;
-  GrainMap map_;
   std::vector<double> covered_mass_;
   std::size_t unresolved_ = 0;
 };

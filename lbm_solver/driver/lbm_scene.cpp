@@ -28,14 +28,7 @@ double dot(const Vec3& a, const Vec3& b) {
 // cut cylinder only exists where (p - point) . cut_normal <= 0 (the half pipe).
 // A closed triangle mesh: the cells whose centres it encloses.
 void mark_mesh_wall(State& st, const scene::Node& w) {
-  if (w.string("file").empty())
-    throw SceneError(w.where("file") + ": a mesh wall needs an OBJ or STL file");
-  geometry::TriangleMesh m;
-  try {
-    m = geometry::read_triangle_mesh(w.file_path("file"));
-  } catch (const std::runtime_error& e) {
-    throw SceneError(w.where("file") + ": " + e.what());
-  }
+  const geometry::TriangleMesh m = geometry::read_scene_mesh(w);
   if (!geometry::is_closed(m))
     throw SceneError(w.where("file") +
                      ": the mesh is not closed (an edge is not shared by exactly two "

@@ -43,6 +43,8 @@ class Solver {
   // steps advanced since set_grains (zero if none).
   std::vector<GrainLoad> window_loads() const;
   std::int64_t steps_in_window() const { return window_steps_; }
+  // The cells the current grains cover (set by set_grains).
+  const GrainMap& grain_map() const { return map_; }
 
   Diagnostics diagnostics() const { return diagnose(state_, model_, units_); }
   std::optional<Divergence> check(const DivergenceLimits& lim = {}) const;

@@ -163,8 +163,10 @@ TEST(lbm_Driver, GrainAtRestInStillFluidFeelsItsBuoyancy) {
   // leaves ~1 % of it; the lattice fluid's density at the grain's depth exceeds the reference
   // by 3 g dt^2/dx * depth = 0.4 %. Without the weight correction the mean load would be ~0.
   EXPECT_NEAR(f[2], buoyancy, 0.03 * buoyancy);
-  EXPECT_NEAR(f[0], 0.0, 1e-3 * buoyancy);
-  EXPECT_NEAR(f[1], 0.0, 1e-3 * buoyancy);
+  // Sideways nothing: the grain sits at the box's centre in x and y, on a cell face, so the
+  // covered cells and the fluid are mirror-symmetric and only round-off remains (measured 5e-11 N).
+  EXPECT_NEAR(f[0], 0.0, 1e-9 * buoyancy);
+  EXPECT_NEAR(f[1], 0.0, 1e-9 * buoyancy);
 }
 
 }  // namespace
