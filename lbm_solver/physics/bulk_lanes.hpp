@@ -21,19 +21,8 @@ namespace dfb::lbm::simd {
 template <bool kTrt, bool kRheo, bool kGrains>
 inline DFB_LBM_INLINE V bulk_lanes(V* f, const BlockParams& p, const BlockGrains& gr, int from,
                                    std::uint64_t& low, std::uint64_t& high) {
-  V rho = f[0], jx = V{} + 0.0, jy = V{} + 0.0, jz = V{} + 0.0;
-  static_for<kQ>([&](auto q) DFB_LBM_INLINE {
-    constexpr int Q = decltype(q)::value;
-    if constexpr (Q != 0) {
-      rho += f[Q];
-      if constexpr (kC[Q][0] > 0) jx += f[Q];
-      if constexpr (kC[Q][0] < 0) jx -= f[Q];
-      if constexpr (kC[Q][1] > 0) jy += f[Q];
-      if constexpr (kC[Q][1] < 0) jy -= f[Q];
-      if constexpr (kC[Q][2] > 0) jz += f[Q];
-      if constexpr (kC[Q][2] < 0) jz -= f[Q];
-    }
-  });
+  V rho, jx, jy, jz;
+  moments_lanes(f, rho, jx, jy, jz);
   const V inv = 1.0 / rho;
   // Unforced velocity u_f = (j + rho g / 2) / rho and force density F = rho g.
   V u0 = jx * inv + 0.5 * p.g[0], u1 = jy * inv + 0.5 * p.g[1], u2 = jz * inv + 0.5 * p.g[2];

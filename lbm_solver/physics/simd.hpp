@@ -107,16 +107,11 @@ struct LaneParams {
   }
 };
 
-// Collides kLanes cells whose pulled distributions are f[0..kQ-1] (one vector per direction),
-// in place. Same physics as lattice.hpp (BGK or TRT with Guo forcing F = rho g), with the
-// algebra rearranged so that each direction pair costs a few FMAs:
-//   omega f^eq_q + (1 - omega/2) S_q = rho w_q [A + c.u (4.5 omega c.u + 9 a c.g)] (even part)
-//                                      + rho w_q [3 omega c.u + 3 a c.g]           (odd part)
-// with A = omega (1 - 1.5 u.u) - 3 a u.g, a = 1 - omega/2 (TRT: omega+/- for the two parts).
-// Results agree with the reference twin to a few ulps (KernelsAgree.*).
-template <bool kTrt>
-inline DFB_LBM_INLINE void collide_lanes(V* f, const LaneParams& p) {
-  V rho = f[0], jx = V{} + 0.0, jy = V{} + 0.0, jz = V{} + 0.0;
+// Density and momentum of kLanes cells, summed in direction order (the same order in every
+// kernel, so the kernels agree bit for bit where they should).
+inline DFB_LBM_INLINE void moments_lanes(const V* f, V& rho, V& jx, V& jy, V& jz) {
+  rho = f[0];
+  jx = jy = jz = V{} + 0.0;
   static_for<kQ>([&](auto q) DFB_LBM_INLINE {
     constexpr int Q = decltype(q)::value;
     if constexpr (Q != 0) {
@@ -129,6 +124,19 @@ inline DFB_LBM_INLINE void collide_lanes(V* f, const LaneParams& p) {
       if constexpr (kC[Q][2] < 0) jz -= f[Q];
     }
   });
+}
+
+// Collides kLanes cells whose pulled distributions are f[0..kQ-1] (one vector per direction),
+// in place. Same physics as lattice.hpp (BGK or TRT with Guo forcing F = rho g), with the
+// algebra rearranged so that each direction pair costs a few FMAs:
+//   omega f^eq_q + (1 - omega/2) S_q = rho w_q [A + c.u (4.5 omega c.u + 9 a c.g)] (even part)
+//                                      + rho w_q [3 omega c.u + 3 a c.g]           (odd part)
+// with A = omega (1 - 1.5 u.u) - 3 a u.g, a = 1 - omega/2 (TRT: omega+/- for the two parts).
+// Results agree with the reference twin to a few ulps (KernelsAgree.*).
+template <bool kTrt>
+inline DFB_LBM_INLINE void collide_lanes(V* f, const LaneParams& p) {
+  V rho, jx, jy, jz;
+  moments_lanes(f, rho, jx, jy, jz);
   const V inv = 1.0 / rho;
   const V u0 = jx * inv + 0.5 * p.g[0], u1 = jy * inv + 0.5 * p.g[1], u2 = jz * inv + 0.5 * p.g[2];
   const V us = 1.5 * (u0 * u0 + u1 * u1 + u2 * u2);
