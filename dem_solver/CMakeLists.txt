@@ -19,6 +19,13 @@ add_library(dfb_dem_physics STATIC
   physics/diagnostics.cpp)
 target_include_directories(dfb_dem_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dfb_dem_physics PUBLIC OpenMP::OpenMP_CXX PRIVATE dfb_warnings)
+# sqrt without errno (never read here): lets the batched contact law vectorize (pair_batch.hpp);
+# square roots stay exact, so no result changes.
+target_compile_options(dfb_dem_physics PRIVATE -fno-math-errno)
+option(DFB_DEM_NATIVE "Compile the DEM kernels for the build machine's CPU (-march=native)" ON)
+if(DFB_DEM_NATIVE AND NOT DFB_SANITIZE)
+  target_compile_options(dfb_dem_physics PRIVATE -march=native)
+endif()
 
 # The program: protocol participant and standalone runner.
 # The DEM's half of the contact-node filter (common/coupling/node_reach.hpp), tested alone.

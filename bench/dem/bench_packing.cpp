@@ -35,6 +35,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <utility>
 
 #include "dem_solver/physics/diagnostics.hpp"
 #include "dem_solver/physics/restitution.hpp"
@@ -132,7 +133,7 @@ void quench_into(const World& from, World& to) {
   to.restore(rest, from.node_springs(), from.nodes(), from.node_impulse(), in);
 }
 
-std::unique_ptr<Packing> make_packing(std::size_t n) {
+std::unique_ptr<Packing> make_packing(std::size_t n, Integrator kind) {
   auto pk = std::make_unique<Packing>();
   omp_set_num_threads(omp_get_num_procs());  // same bits on any thread count; only quicker
   // Relaxed with velocity Verlet at its recommended step (4.4e-6 s: its damped-mode limit is 12x
@@ -146,7 +147,7 @@ std::unique_ptr<Packing> make_packing(std::size_t n) {
   relax.step_n(steps - steps / 3, dt_relax);
   quench_into(relax, relax);
   relax.step_n(steps / 3, dt_relax);
-  pk->world = make_world(n, Integrator::kGear5, pk->box);
+  pk->world = make_world(n, kind, pk->box);
   World& w = pk->world;
   quench_into(relax, w);
   pk->dt = recommend_time_step(w, 1.0, 0.02, false).dt;
@@ -156,10 +157,10 @@ std::unique_ptr<Packing> make_packing(std::size_t n) {
   return pk;
 }
 
-const Packing& packing(std::size_t n) {
-  static std::map<std::size_t, std::unique_ptr<Packing>> cache;
-  auto& p = cache[n];
-  if (!p) p = make_packing(n);
+const Packing& packing(std::size_t n, Integrator kind) {
+  static std::map<std::pair<std::size_t, Integrator>, std::unique_ptr<Packing>> cache;
+  auto& p = cache[{n, kind}];
+  if (!p) p = make_packing(n, kind);
   return *p;
 }
 
@@ -194,7 +195,8 @@ PackingStats packing_stats(const World& w, const Box& box) {
 
 void BM_DenseStep(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(1));
-  const Packing& ref = packing(static_cast<std::size_t>(state.range(0)));
+  const Integrator kind = state.range(2) == 0 ? Integrator::kGear5 : Integrator::kVelocityVerlet;
+  const Packing& ref = packing(static_cast<std::size_t>(state.range(0)), kind);
   const std::size_t n = ref.world.grains().size();  // the lattice's, >= the nominal count
   Packing pk = ref;                                 // copy: every run starts from the same state
   omp_set_num_threads(threads);
@@ -217,19 +219,15 @@ void BM_DenseStep(benchmark::State& state) {
   state.counters["bulk_coordination"] = st.bulk_coordination;
   state.counters["mean_overlap"] = st.mean_overlap;
   state.counters["kinetic_over_elastic"] = ref.kinetic_over_elastic;
-  state.counters["dt_us"] = ref.dt * 1e6;  // the recommended Gear step, microseconds
+  state.counters["dt_us"] = ref.dt * 1e6;  // the integrator's recommended step, microseconds
   state.counters["threads"] = threads;
   state.counters["grains"] = static_cast<double>(n);
 }
 
+// integrator: 0 Gear (the paper's), 1 velocity Verlet (the shipped scenes').
 BENCHMARK(BM_DenseStep)
-    ->ArgNames({"grains", "threads"})
-    ->Args({1000, 1})
-    ->Args({1000, 2})
-    ->Args({10000, 1})
-    ->Args({10000, 2})
-    ->Args({100000, 1})
-    ->Args({100000, 2})
+    ->ArgNames({"grains", "threads", "integrator"})
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}, {0, 1}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

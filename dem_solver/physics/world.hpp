@@ -200,7 +200,7 @@ class World {
   };
   /// corrector null: priming (accelerations only); next non-null: predict each grain after it.
   SweepCounts sweep(int block, double dt, const StepFactors* corrector, const StepFactors* next);
-  std::size_t cross_pairs(int block, double dt);  ///< returns the touching count
+  std::size_t cross_pairs(int block);  ///< returns the touching count
   void rebuild_index();
   bool reorder_due() const;
   void reorder_rows();  ///< see WorldConfig::reorder_interval (world_order.cpp)

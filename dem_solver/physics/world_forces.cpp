@@ -22,6 +22,7 @@
 #include <cmath>
 #include <string>
 
+#include "dem_solver/physics/pair_batch.hpp"
 #include "dem_solver/physics/parallel.hpp"
 #include "dem_solver/physics/world.hpp"
 
@@ -140,57 +141,46 @@ void World::build_partition(int threads) {
 }
 
 namespace {
-constexpr std::uint32_t kChunk = 32;  // pairs tested at once in the sweep
-// Geometry of a touching grain-grain pair (n from j to i): its square roots and division do
-// not depend on the velocities, so the sweep computes them for a chunk of pairs in one loop of
-// independent iterations (their latencies overlap) before the law runs.
-struct PairGeometry {
-  Vec3 n;
-  double overlap, sqrt_overlap;
-};
-// d = x_i - x_j, dist2 = |d|^2.
-DFB_DEM_INLINE void pair_geometry(double reach, double dist2, const Vec3& d, PairGeometry& g) {
-  const double dist = std::sqrt(dist2);
-  g.n = d * (1.0 / dist);
-  g.overlap = reach - dist;
-  g.sqrt_overlap = std::sqrt(g.overlap);
-}
-// The one evaluation of a grain-grain pair given its geometry, shared by the cross and sweep
-// paths so a pair gives the same bits whichever path evaluates it.
-DFB_DEM_INLINE ContactResult pair_law(const ContactLaw& law, const GrainState& s, std::uint32_t i,
-                                      std::uint32_t j, const PairGeometry& pg, double reff,
-                                      double kappa, double dt) {
-  const ContactGeometry g{pg.n, pg.overlap, reff, s.radius[i], s.radius[j], kappa, pg.sqrt_overlap};
-  const ContactKinematics kin{s.v[i], s.w[i], s.v[j], s.w[j]};
-  return evaluate_contact(law, g, kin, dt, nullptr);
-}
-// Touching test and geometry as the sweep does them. False: not touching.
-DFB_DEM_INLINE bool pair_contact(const ContactLaw& law, const GrainState& s, std::uint32_t i,
-                                 std::uint32_t j, double reff, double kappa, double dt,
-                                 ContactResult& r) {
-  const Vec3 d = s.x[i] - s.x[j];
-  const double reach = s.radius[i] + s.radius[j], dist2 = norm2(d);
-  if (dist2 >= reach * reach || dist2 <= 0.0) return false;
-  PairGeometry pg;
-  pair_geometry(reach, dist2, d, pg);
-  r = pair_law(law, s, i, j, pg, reff, kappa, dt);
-  return true;
+constexpr std::uint32_t kChunk = PairBatch::kMax;  // pairs tested at once in the sweep
+// A pair touches when 0 < |d|^2 < (r_i + r_j)^2; branch-free (touching or not is a coin toss
+// for the branch predictor).
+DFB_DEM_INLINE bool touching(double dist2, double reach) {
+  return !((dist2 >= reach * reach) | (dist2 <= 0.0));
 }
 }  // namespace
 
-std::size_t World::cross_pairs(int block, double dt) {
+std::size_t World::cross_pairs(int block) {
   const ContactLaw& law = laws_[0];
   std::size_t count = 0;
-  for (std::uint32_t c = cross_block_start_[block]; c < cross_block_start_[block + 1]; ++c) {
-    const std::uint32_t p = cross_pair_[c];
-    ContactResult r;
-    cross_touch_[c] =
-        pair_contact(law, s_, pairs_.i[p], pairs_.j[p], pair_reff_[p], pair_kappa_[p], dt, r);
-    if (!cross_touch_[c]) continue;
-    cross_f_[c] = r.force;
-    cross_ti_[c] = r.torque_i;
-    cross_tj_[c] = r.torque_j;
-    ++count;
+  PairBatch batch;
+  std::uint32_t lane_c[kChunk];
+  const std::uint32_t c_end = cross_block_start_[block + 1];
+  for (std::uint32_t c0 = cross_block_start_[block]; c0 < c_end; c0 += kChunk) {
+    const std::uint32_t c1 = std::min(c_end, c0 + kChunk);
+    int m = 0;
+    for (std::uint32_t c = c0; c < c1; ++c) {
+      const std::uint32_t p = cross_pair_[c], i = pairs_.i[p], j = pairs_.j[p];
+      const Vec3 d = s_.x[i] - s_.x[j];
+      const double dist2 = norm2(d);
+      const bool touch = touching(dist2, s_.radius[i] + s_.radius[j]);
+      cross_touch_[c] = touch ? 1 : 0;
+      batch.set_geometry(m, d, dist2, s_.radius[i], s_.radius[j]);
+      lane_c[m] = c;
+      m += touch ? 1 : 0;
+    }
+    for (int e = 0; e < m; ++e) {
+      const std::uint32_t p = cross_pair_[lane_c[e]], i = pairs_.i[p], j = pairs_.j[p];
+      batch.set_motion(e, s_.v[i], s_.w[i], s_.v[j], s_.w[j], pair_kappa_[p], pair_reff_[p]);
+    }
+    batch.m = m;
+    batch.evaluate(law);
+    for (int e = 0; e < m; ++e) {
+      const std::uint32_t c = lane_c[e];
+      cross_f_[c] = batch.force(e);
+      cross_ti_[c] = batch.torque_i(e);
+      cross_tj_[c] = batch.torque_j(e);
+    }
+    count += static_cast<std::size_t>(m);
   }
   return count;
 }
@@ -201,68 +191,77 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   const ContactLaw& wlaw = laws_[1];
   const std::size_t b0 = block_[block], b1 = block_[block + 1];
   SweepCounts out;
+  PairBatch batch;
   WallLoad* wall_load = wall_block_.data() + static_cast<std::size_t>(block) * walls_.size();
   std::uint32_t c = cross_block_start_[block];  // next cross pair met in this block
   std::size_t started = b0;                     // grains [b0, started) have their sums begun
-  auto start_sums = [&](std::size_t q) {
-    Vec3 f = s_.ext_force[q], t = s_.ext_torque[q];
-    for (std::uint32_t e = cross_in_start_[q]; e < cross_in_start_[q + 1]; ++e) {
-      const std::uint32_t cc = cross_in_[e];
-      if (!cross_touch_[cc]) continue;
-      f -= cross_f_[cc];
-      t += cross_tj_[cc];
+  auto begin_sums = [&](std::size_t need) {
+    for (; started < need; ++started) {
+      const std::size_t q = started;
+      Vec3 f = s_.ext_force[q], t = s_.ext_torque[q];
+      for (std::uint32_t e = cross_in_start_[q]; e < cross_in_start_[q + 1]; ++e) {
+        const std::uint32_t cc = cross_in_[e];
+        if (!cross_touch_[cc]) continue;
+        f -= cross_f_[cc];
+        t += cross_tj_[cc];
+      }
+      fsum_[q] = f;
+      tsum_[q] = t;
     }
-    fsum_[q] = f;
-    tsum_[q] = t;
   };
-  for (std::size_t k = b0; k < b1; ++k) {
+  // Grain k and its in-block partners must have their sums begun before k's pairs are added.
+  auto need_of = [&](std::size_t k) {
     const std::uint32_t r0 = row_start_[k], r1 = row_start_[k + 1];
-    std::size_t need = k + 1;  // k and its in-block partners must have their sums begun
-    if (r1 > r0) need = std::max(need, std::min<std::size_t>(pairs_.j[r1 - 1] + 1, b1));
-    while (started < need) start_sums(started++);
-    Vec3 f = fsum_[k], t = tsum_[k];
-    // In chunks: first which pairs touch, without a branch per pair (touching or not is a coin
-    // toss for the branch predictor), then the geometry of the touching ones, then the law, in
-    // pair order. A row is sorted by partner, and cross partners (j >= b1) come after all
-    // in-block ones, so in-block hits first, then cross hits keeps the pair order.
+    return r1 > r0 ? std::max(k + 1, std::min<std::size_t>(pairs_.j[r1 - 1] + 1, b1)) : k + 1;
+  };
+  // Pairs [q0, q1) of grain k into the batch's lanes from `m` on (touching test without a
+  // branch per pair: touching or not is a coin toss for the branch predictor), cross pairs
+  // (evaluated before the sweep) that touch into chit from `mc` on.
+  std::uint32_t lane_p[kChunk], chit[kChunk];
+  auto collect = [&](std::size_t k, std::uint32_t q0, std::uint32_t q1, int& m, std::uint32_t& mc) {
     const Vec3 xk = s_.x[k];
     const double rk = s_.radius[k];
-    for (std::uint32_t q0 = r0; q0 < r1; q0 += kChunk) {
-      const std::uint32_t q1 = std::min(r1, q0 + kChunk);
-      std::uint32_t hit[kChunk], chit[kChunk];
-      std::uint32_t m = 0, mc = 0;
-      for (std::uint32_t p = q0; p < q1; ++p) {
-        const std::uint32_t j = pairs_.j[p];
-        if (j >= b1) {  // cross pair, evaluated before the sweep
-          chit[mc] = c;
-          mc += cross_touch_[c++] != 0 ? 1u : 0u;
-          continue;
-        }
-        const double reach = rk + s_.radius[j], dist2 = norm2(xk - s_.x[j]);
-        hit[m] = p;
-        m += !((dist2 >= reach * reach) | (dist2 <= 0.0)) ? 1u : 0u;  // as in pair_contact
+    for (std::uint32_t p = q0; p < q1; ++p) {
+      const std::uint32_t j = pairs_.j[p];
+      if (j >= b1) {
+        chit[mc] = c;
+        mc += cross_touch_[c++] != 0 ? 1u : 0u;
+        continue;
       }
-      PairGeometry geo[kChunk];
-      for (std::uint32_t e = 0; e < m; ++e) {
-        const std::uint32_t j = pairs_.j[hit[e]];
-        const Vec3 d = xk - s_.x[j];
-        pair_geometry(rk + s_.radius[j], norm2(d), d, geo[e]);
-      }
-      for (std::uint32_t e = 0; e < m; ++e) {
-        const std::uint32_t p = hit[e], j = pairs_.j[p];
-        const ContactResult r = pair_law(law, s_, static_cast<std::uint32_t>(k), j, geo[e],
-                                         pair_reff_[p], pair_kappa_[p], dt);
-        f += r.force;
-        t += r.torque_i;
-        fsum_[j] -= r.force;
-        tsum_[j] += r.torque_j;
-      }
-      out.grain += m;
-      for (std::uint32_t e = 0; e < mc; ++e) {
-        f += cross_f_[chit[e]];
-        t += cross_ti_[chit[e]];
-      }
+      const Vec3 d = xk - s_.x[j];
+      const double rj = s_.radius[j], dist2 = norm2(d);
+      batch.set_geometry(m, d, dist2, rk, rj);
+      lane_p[m] = p;
+      m += touching(dist2, rk + rj) ? 1 : 0;
     }
+  };
+  auto evaluate = [&](int m) {
+    for (int e = 0; e < m; ++e) {
+      const std::uint32_t p = lane_p[e], i = pairs_.i[p], j = pairs_.j[p];
+      batch.set_motion(e, s_.v[i], s_.w[i], s_.v[j], s_.w[j], pair_kappa_[p], pair_reff_[p]);
+    }
+    batch.m = m;
+    batch.evaluate(law);
+    out.grain += static_cast<std::size_t>(m);
+  };
+  // Lanes [e0, e1) and cross hits [c0, c1) into grain k's sums f, t and its partners', in pair
+  // order (a row is sorted by partner and cross partners, j >= b1, come after all in-block ones).
+  auto add = [&](int e0, int e1, std::uint32_t c0, std::uint32_t c1, Vec3& f, Vec3& t) {
+    for (int e = e0; e < e1; ++e) {
+      const std::uint32_t j = pairs_.j[lane_p[e]];
+      const Vec3 fe = batch.force(e);
+      f += fe;
+      t += batch.torque_i(e);
+      fsum_[j] -= fe;
+      tsum_[j] += batch.torque_j(e);
+    }
+    for (std::uint32_t e = c0; e < c1; ++e) {
+      f += cross_f_[chit[e]];
+      t += cross_ti_[chit[e]];
+    }
+  };
+  // Every pair of k counted: node and wall forces, then k's corrector and next predictor.
+  auto finish = [&](std::size_t k, Vec3 f, Vec3 t) {
     if (has_node_forces_) {
       f += nf_[k];
       t += nt_[k];
@@ -290,12 +289,59 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
     if (corrector == nullptr) {
       s_.a[k] = acc;
       s_.dw[k] = ang;
-      continue;
+      return;
     }
     correct_one(cfg_.integrator, s_, k, acc, ang, *corrector);
     if (next != nullptr) {
       predict_one(cfg_.integrator, s_, k, *next);
       out.disp2 = std::max(out.disp2, norm2(s_.x[k] - x_at_build_[k]));
+    }
+  };
+  // Grains in groups whose candidate pairs fill one batch together, so the law runs on many
+  // lanes at once; the group's pairs are all evaluated before any of its grains is corrected
+  // (a pair reads both grains' predicted state, as when grain by grain). A grain with more
+  // candidates than a batch holds is a group alone, its row taken in batch-sized chunks.
+  std::uint8_t lane_end[kChunk], chit_end[kChunk];  // per grain of the group
+  for (std::size_t k = b0; k < b1;) {
+    const std::uint32_t len = row_start_[k + 1] - row_start_[k];
+    if (len > kChunk) {
+      begin_sums(need_of(k));
+      Vec3 f = fsum_[k], t = tsum_[k];
+      for (std::uint32_t q0 = row_start_[k]; q0 < row_start_[k + 1]; q0 += kChunk) {
+        int m = 0;
+        std::uint32_t mc = 0;
+        collect(k, q0, std::min(row_start_[k + 1], q0 + kChunk), m, mc);
+        evaluate(m);
+        add(0, m, 0, mc, f, t);
+      }
+      finish(k, f, t);
+      ++k;
+      continue;
+    }
+    const std::size_t g0 = k;
+    std::uint32_t cand = 0, mc = 0;
+    int m = 0;
+    std::size_t need = k + 1;
+    while (k < b1 && k - g0 < kChunk) {
+      const std::uint32_t r0 = row_start_[k], r1 = row_start_[k + 1];
+      if (cand + (r1 - r0) > kChunk) break;
+      cand += r1 - r0;
+      need = std::max(need, need_of(k));
+      collect(k, r0, r1, m, mc);
+      lane_end[k - g0] = static_cast<std::uint8_t>(m);
+      chit_end[k - g0] = static_cast<std::uint8_t>(mc);
+      ++k;
+    }
+    evaluate(m);
+    begin_sums(need);
+    int e0 = 0;
+    std::uint32_t c0 = 0;
+    for (std::size_t q = g0; q < k; ++q) {
+      Vec3 f = fsum_[q], t = tsum_[q];
+      add(e0, lane_end[q - g0], c0, chit_end[q - g0], f, t);
+      e0 = lane_end[q - g0];
+      c0 = chit_end[q - g0];
+      finish(q, f, t);
     }
   }
   return out;
@@ -323,7 +369,7 @@ void World::forces_and_correct(double dt, bool apply_corrector, double predict_n
     // Blocks are dealt round-robin, so fewer threads than blocks (dynamic teams) still work.
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     for (int b = t; b < threads; b += nt) {
-      grain += cross_pairs(b, dt);
+      grain += cross_pairs(b);
     }
 #pragma omp barrier
     for (int b = t; b < threads; b += nt) {

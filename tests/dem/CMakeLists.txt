@@ -2,6 +2,7 @@
 # references, tolerances justified in the sources.
 dfb_add_gtest(dem_unit_tests
   SOURCES test_params.cpp test_walls.cpp test_neighbor.cpp test_generate.cpp test_timestep.cpp
+          test_pair_batch.cpp
   LIBS dfb_dem_physics LABELS unit TIMEOUT 120)
 dfb_add_gtest(dem_verification_tests
   SOURCES test_hertz.cpp test_restitution.cpp test_oblique.cpp test_energy.cpp
