@@ -1,5 +1,7 @@
 #include "dem_solver/physics/integrator.hpp"
 
+#include <algorithm>
+
 #include "dem_solver/physics/parallel.hpp"
 
 namespace dfb::dem {
@@ -56,11 +58,17 @@ StepFactors::StepFactors(double dt) : h(dt) {
   half_h = 0.5 * h;
 }
 
+namespace {
+constexpr long kRange = 256;  // grains per range of the parallel loops
+}
+
 void predict(Integrator kind, GrainState& s, double dt) {
   const StepFactors f(dt);
   const long n = static_cast<long>(s.size());
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long k = 0; k < n; ++k) predict_one(kind, s, static_cast<std::size_t>(k), f);
+  for (long k = 0; k < n; k += kRange)
+    predict_range(kind, s, static_cast<std::size_t>(k),
+                  static_cast<std::size_t>(std::min(kRange, n - k)), f);
 }
 
 void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
@@ -68,8 +76,10 @@ void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
   const StepFactors f(dt);
   const long n = static_cast<long>(s.size());
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long k = 0; k < n; ++k)
-    correct_one(kind, s, static_cast<std::size_t>(k), acc[k], ang_acc[k], f);
+  for (long k = 0; k < n; k += kRange)
+    correct_range(kind, s, static_cast<std::size_t>(k),
+                  static_cast<std::size_t>(std::min(kRange, n - k)), acc.data() + k,
+                  ang_acc.data() + k, f);
 }
 
 }  // namespace dfb::dem

@@ -33,58 +33,94 @@ void predict(Integrator kind, GrainState& s, double dt);
 void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
              const std::vector<Vec3>& ang_acc, double dt);
 
-// Per-grain kernels of predict() and correct(), inline because World fuses them into its
-// force pass (the corrector of one step and the predictor of the next); forced inline, as GCC
-// keeps them out of line otherwise (a call per grain, arguments through memory).
-
+// Per-range kernels of predict() and correct(), inline because World fuses them into its force
+// pass (the corrector of one step and the predictor of the next). They run over the grains
+// [k0, k0 + count) as flat loops over the components (3 count doubles per array, contiguous:
+// Vec3 is three doubles), which vectorize; every component gets the same operations wherever
+// a range starts or ends, so fused and separate steps give the same bits.
+namespace detail {
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
+[[gnu::always_inline]] inline double* flat(std::vector<Vec3>& v, std::size_t k0) {
+  return &v[k0].x;
+}
 // Taylor predictor on unscaled derivatives (so dt may change between steps).
-[[gnu::always_inline]] inline void gear_predict(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4,
-                                                const Vec3& r5, const StepFactors& f) {
+[[gnu::always_inline]] inline void gear_predict(double* r0, double* r1, double* r2, double* r3,
+                                                double* r4, const double* r5, int n,
+                                                const StepFactors& f) {
   const double h = f.h, h2 = f.p2, h3 = f.p3, h4 = f.p4, h5 = f.p5;
-  r0 += r1 * h + r2 * h2 + r3 * h3 + r4 * h4 + r5 * h5;
-  r1 += r2 * h + r3 * h2 + r4 * h3 + r5 * h4;
-  r2 += r3 * h + r4 * h2 + r5 * h3;
-  r3 += r4 * h + r5 * h2;
-  r4 += r5 * h;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    r0[i] += r1[i] * h + r2[i] * h2 + r3[i] * h3 + r4[i] * h4 + r5[i] * h5;
+    r1[i] += r2[i] * h + r3[i] * h2 + r4[i] * h3 + r5[i] * h4;
+    r2[i] += r3[i] * h + r4[i] * h2 + r5[i] * h3;
+    r3[i] += r4[i] * h + r5[i] * h2;
+    r4[i] += r5[i] * h;
+  }
 }
-
 // Corrector on unscaled derivatives: with r_k = h^k/k! d^k x, delta r_k = c_k delta r_2.
-[[gnu::always_inline]] inline void gear_correct(Vec3& r0, Vec3& r1, Vec3& r2, Vec3& r3, Vec3& r4,
-                                                Vec3& r5, const Vec3& acc, const StepFactors& f) {
-  const Vec3 da = acc - r2;
-  r0 += da * f.c0;
-  r1 += da * f.c1;
-  r2 = acc;
-  r3 += da * f.c3;
-  r4 += da * f.c4;
-  r5 += da * f.c5;
+[[gnu::always_inline]] inline void gear_correct(double* r0, double* r1, double* r2, double* r3,
+                                                double* r4, double* r5, const double* acc, int n,
+                                                const StepFactors& f) {
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const double da = acc[i] - r2[i];
+    r0[i] += da * f.c0;
+    r1[i] += da * f.c1;
+    r2[i] = acc[i];
+    r3[i] += da * f.c3;
+    r4[i] += da * f.c4;
+    r5[i] += da * f.c5;
+  }
 }
+[[gnu::always_inline]] inline void verlet_predict(double* r0, double* r1, const double* r2, int n,
+                                                  const StepFactors& f) {
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    r0[i] += r1[i] * f.h + r2[i] * f.half_h2;
+    r1[i] += r2[i] * f.half_h;
+  }
+}
+[[gnu::always_inline]] inline void verlet_correct(double* r1, double* r2, const double* acc, int n,
+                                                  const StepFactors& f) {
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    r2[i] = acc[i];
+    r1[i] += acc[i] * f.half_h;
+  }
+}
+}  // namespace detail
 
-[[gnu::always_inline]] inline void predict_one(Integrator kind, GrainState& s, std::size_t k,
-                                               const StepFactors& f) {
+/// Predictor of grains [k0, k0 + count).
+[[gnu::always_inline]] inline void predict_range(Integrator kind, GrainState& s, std::size_t k0,
+                                                 std::size_t count, const StepFactors& f) {
+  using detail::flat;
+  const int n = static_cast<int>(3 * count);
   if (kind == Integrator::kGear5) {
-    gear_predict(s.x[k], s.v[k], s.a[k], s.x3[k], s.x4[k], s.x5[k], f);
-    gear_predict(s.phi[k], s.w[k], s.dw[k], s.phi3[k], s.phi4[k], s.phi5[k], f);
+    detail::gear_predict(flat(s.x, k0), flat(s.v, k0), flat(s.a, k0), flat(s.x3, k0),
+                         flat(s.x4, k0), flat(s.x5, k0), n, f);
+    detail::gear_predict(flat(s.phi, k0), flat(s.w, k0), flat(s.dw, k0), flat(s.phi3, k0),
+                         flat(s.phi4, k0), flat(s.phi5, k0), n, f);
     return;
   }
-  s.x[k] += s.v[k] * f.h + s.a[k] * f.half_h2;
-  s.v[k] += s.a[k] * f.half_h;
-  s.phi[k] += s.w[k] * f.h + s.dw[k] * f.half_h2;
-  s.w[k] += s.dw[k] * f.half_h;
+  detail::verlet_predict(flat(s.x, k0), flat(s.v, k0), flat(s.a, k0), n, f);
+  detail::verlet_predict(flat(s.phi, k0), flat(s.w, k0), flat(s.dw, k0), n, f);
 }
 
-[[gnu::always_inline]] inline void correct_one(Integrator kind, GrainState& s, std::size_t k,
-                                               const Vec3& acc, const Vec3& ang_acc,
-                                               const StepFactors& f) {
+/// Corrector of grains [k0, k0 + count) with their accelerations acc/ang_acc[0, count).
+[[gnu::always_inline]] inline void correct_range(Integrator kind, GrainState& s, std::size_t k0,
+                                                 std::size_t count, const Vec3* acc,
+                                                 const Vec3* ang_acc, const StepFactors& f) {
+  using detail::flat;
+  const int n = static_cast<int>(3 * count);
   if (kind == Integrator::kGear5) {
-    gear_correct(s.x[k], s.v[k], s.a[k], s.x3[k], s.x4[k], s.x5[k], acc, f);
-    gear_correct(s.phi[k], s.w[k], s.dw[k], s.phi3[k], s.phi4[k], s.phi5[k], ang_acc, f);
+    detail::gear_correct(flat(s.x, k0), flat(s.v, k0), flat(s.a, k0), flat(s.x3, k0),
+                         flat(s.x4, k0), flat(s.x5, k0), &acc->x, n, f);
+    detail::gear_correct(flat(s.phi, k0), flat(s.w, k0), flat(s.dw, k0), flat(s.phi3, k0),
+                         flat(s.phi4, k0), flat(s.phi5, k0), &ang_acc->x, n, f);
     return;
   }
-  s.a[k] = acc;
-  s.v[k] += acc * f.half_h;
-  s.dw[k] = ang_acc;
-  s.w[k] += ang_acc * f.half_h;
+  detail::verlet_correct(flat(s.v, k0), flat(s.a, k0), &acc->x, n, f);
+  detail::verlet_correct(flat(s.w, k0), flat(s.dw, k0), &ang_acc->x, n, f);
 }
 
 }  // namespace dfb::dem

@@ -47,11 +47,15 @@ void World::predict_all(double dt) {
   const StepFactors f(dt);
   const long n = static_cast<long>(s_.size());
   const bool track = x_at_build_.size() == s_.size();
+  constexpr long kRange = 256;  // grains per range (vectorized, integrator.hpp)
   double worst = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
-  for (long k = 0; k < n; ++k) {
-    predict_one(cfg_.integrator, s_, static_cast<std::size_t>(k), f);
-    if (track) worst = std::max(worst, norm2(s_.x[k] - x_at_build_[k]));
+  for (long k0 = 0; k0 < n; k0 += kRange) {
+    const long k1 = std::min(n, k0 + kRange);
+    predict_range(cfg_.integrator, s_, static_cast<std::size_t>(k0),
+                  static_cast<std::size_t>(k1 - k0), f);
+    if (track)
+      for (long k = k0; k < k1; ++k) worst = std::max(worst, norm2(s_.x[k] - x_at_build_[k]));
   }
   disp2_ = worst;
 }
@@ -260,8 +264,8 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
       t += cross_ti_[chit[e]];
     }
   };
-  // Every pair of k counted: node and wall forces, then k's corrector and next predictor.
-  auto finish = [&](std::size_t k, Vec3 f, Vec3 t) {
+  // Every pair of k counted: node and wall forces, then k's accelerations.
+  auto accelerations = [&](std::size_t k, Vec3 f, Vec3 t, Vec3& acc, Vec3& ang) {
     if (has_node_forces_) {
       f += nf_[k];
       t += nt_[k];
@@ -284,24 +288,30 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
         ++out.wall;
       }
     }
-    const Vec3 acc = f * inv_mass_[k] + cfg_.gravity;
-    const Vec3 ang = t * inv_inertia_[k];
+    acc = f * inv_mass_[k] + cfg_.gravity;
+    ang = t * inv_inertia_[k];
+  };
+  // Grains [k0, k0 + count) with their accelerations: corrector and next predictor at once.
+  auto integrate = [&](std::size_t k0, std::size_t count, const Vec3* acc, const Vec3* ang) {
     if (corrector == nullptr) {
-      s_.a[k] = acc;
-      s_.dw[k] = ang;
+      for (std::size_t q = 0; q < count; ++q) {
+        s_.a[k0 + q] = acc[q];
+        s_.dw[k0 + q] = ang[q];
+      }
       return;
     }
-    correct_one(cfg_.integrator, s_, k, acc, ang, *corrector);
-    if (next != nullptr) {
-      predict_one(cfg_.integrator, s_, k, *next);
-      out.disp2 = std::max(out.disp2, norm2(s_.x[k] - x_at_build_[k]));
-    }
+    correct_range(cfg_.integrator, s_, k0, count, acc, ang, *corrector);
+    if (next == nullptr) return;
+    predict_range(cfg_.integrator, s_, k0, count, *next);
+    for (std::size_t q = k0; q < k0 + count; ++q)
+      out.disp2 = std::max(out.disp2, norm2(s_.x[q] - x_at_build_[q]));
   };
   // Grains in groups whose candidate pairs fill one batch together, so the law runs on many
   // lanes at once; the group's pairs are all evaluated before any of its grains is corrected
   // (a pair reads both grains' predicted state, as when grain by grain). A grain with more
   // candidates than a batch holds is a group alone, its row taken in batch-sized chunks.
   std::uint8_t lane_end[kChunk], chit_end[kChunk];  // per grain of the group
+  Vec3 acc[kChunk], ang[kChunk];
   for (std::size_t k = b0; k < b1;) {
     const std::uint32_t len = row_start_[k + 1] - row_start_[k];
     if (len > kChunk) {
@@ -314,7 +324,8 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
         evaluate(m);
         add(0, m, 0, mc, f, t);
       }
-      finish(k, f, t);
+      accelerations(k, f, t, acc[0], ang[0]);
+      integrate(k, 1, acc, ang);
       ++k;
       continue;
     }
@@ -341,8 +352,9 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
       add(e0, lane_end[q - g0], c0, chit_end[q - g0], f, t);
       e0 = lane_end[q - g0];
       c0 = chit_end[q - g0];
-      finish(q, f, t);
+      accelerations(q, f, t, acc[q - g0], ang[q - g0]);
     }
+    integrate(g0, k - g0, acc, ang);
   }
   return out;
 }
