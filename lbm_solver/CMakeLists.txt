@@ -13,6 +13,7 @@ add_library(
   physics/solver.cpp
   physics/state.cpp
   physics/sweep_box.cpp
+  physics/sweep_box_aa.cpp
   physics/sweep_general.cpp
   physics/units.cpp
   physics/validate.cpp)

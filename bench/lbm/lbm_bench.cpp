@@ -150,8 +150,9 @@ int main(int argc, char** argv) {
   const int box_n = box_arg > 0 ? box_arg : (quick ? 64 : 128), dam_steps = quick ? 5 : 60;
   // About 30 M cell updates (a), whatever the box size.
   const int box_steps = std::max(5, int((quick ? 6e6 : 3e7) / (box_n * box_n * (box_n / 2))));
-  std::printf("# lbm_bench: D3Q19 double, pull scheme with two arrays\n");
-  std::printf("# bytes per cell update: 19 loads + 19 stores of 8 B = 304 B (STREAM counting);\n");
+  std::printf("# lbm_bench: D3Q19 double; (a) AA pattern on one array (in place), (b)-(d) pull\n");
+  std::printf("# scheme with two arrays; bytes per cell update: 19 loads + 19 stores of 8 B =\n");
+  std::printf("# 304 B (STREAM counting; AA stores into the lines it loaded);\n");
   std::printf("# roofline MLUPS = triad GB/s / 304 B\n");
   std::printf("# \"per CPU s\": cell updates / CPU time of all threads (one core's rate)\n");
   for (int threads : thread_counts) {

@@ -7,6 +7,7 @@
 
 #include "lbm_solver/physics/free_surface.hpp"
 #include "lbm_solver/physics/sweep_box.hpp"
+#include "lbm_solver/physics/sweep_box_aa.hpp"
 
 namespace dfb::lbm {
 
@@ -104,7 +105,17 @@ void Solver::set_grains(std::span<const GrainState> grains) {
 
 void Solver::advance(int steps) {
   if (steps < 0) throw std::invalid_argument("advance: steps must be >= 0");
-  for (int i = 0; i < steps; ++i) step();
+  int i = 0;
+  if (plain_box_) {
+    // AA pattern: two steps in place on one array per call (sweep_box_aa.hpp), which leaves
+    // state_.f in the usual layout. An odd last step takes the two-array kernel; both give the
+    // same bits, so how a run is cut into advance() calls changes no result.
+    for (; i + 2 <= steps; i += 2) {
+      sweep_box_aa_pair(state_.grid, model_, state_.f.data());
+      state_.step += 2;
+    }
+  }
+  for (; i < steps; ++i) step();
 }
 
 void Solver::step() {
