@@ -5,6 +5,7 @@
 // Besides MLUPS per wall-clock second each case prints MLUPS per CPU second: cells / process CPU
 // time of all threads, i.e. the rate of one core (on a shared machine the wall clock also counts
 // the time spent waiting for a core).
+// Case (a) runs the AA pattern (one array, two steps in place per pair, docs/lbm.md section 8).
 // Usage: lbm_bench [--quick] [--case a|b|c|d] [--threads N] [--box N]
 // (--box N: the box of (a) is N x N x N/2, e.g. 24 to measure the kernel in cache.)
 #include <omp.h>
@@ -160,6 +161,11 @@ int main(int argc, char** argv) {
     const double bw = triad_gbs();
     const double roof = bw * 1e9 / 304.0 / 1e6;
     std::printf("threads %d: triad %.1f GB/s -> roofline %.0f MLUPS\n", threads, bw, roof);
+    // The triad's store reads its line first (write-allocate): it moves 32 B per element, not
+    // 24. The AA kernel of (a) stores into lines it has just loaded, so it can exceed the
+    // STREAM-counted roofline; this is the bound for it.
+    std::printf("  (bytes moved incl. the triad's write-allocate: %.1f GB/s -> %.0f MLUPS)\n",
+                bw * 32.0 / 24.0, roof * 32.0 / 24.0);
     if (!only || only == 'a') {
       const Result a = run_box(box_n, box_steps);
       std::printf(
