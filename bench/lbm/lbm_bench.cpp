@@ -5,6 +5,7 @@
 // Besides MLUPS per wall-clock second each case prints MLUPS per CPU second: cells / process CPU
 // time of all threads, i.e. the rate of one core (on a shared machine the wall clock also counts
 // the time spent waiting for a core).
+// Case (a) runs the AA pattern (one array, two steps in place per pair, docs/lbm.md section 8).
 // Usage: lbm_bench [--quick] [--case a|b|c|d] [--threads N] [--box N]
 // (--box N: the box of (a) is N x N x N/2, e.g. 24 to measure the kernel in cache.)
 #include <omp.h>
@@ -150,8 +151,9 @@ int main(int argc, char** argv) {
   const int box_n = box_arg > 0 ? box_arg : (quick ? 64 : 128), dam_steps = quick ? 5 : 60;
   // About 30 M cell updates (a), whatever the box size.
   const int box_steps = std::max(5, int((quick ? 6e6 : 3e7) / (box_n * box_n * (box_n / 2))));
-  std::printf("# lbm_bench: D3Q19 double, pull scheme with two arrays\n");
-  std::printf("# bytes per cell update: 19 loads + 19 stores of 8 B = 304 B (STREAM counting);\n");
+  std::printf("# lbm_bench: D3Q19 double; (a) AA pattern on one array (in place), (b)-(d) pull\n");
+  std::printf("# scheme with two arrays; bytes per cell update: 19 loads + 19 stores of 8 B =\n");
+  std::printf("# 304 B (STREAM counting; AA stores into the lines it loaded);\n");
   std::printf("# roofline MLUPS = triad GB/s / 304 B\n");
   std::printf("# \"per CPU s\": cell updates / CPU time of all threads (one core's rate)\n");
   for (int threads : thread_counts) {
@@ -159,6 +161,11 @@ int main(int argc, char** argv) {
     const double bw = triad_gbs();
     const double roof = bw * 1e9 / 304.0 / 1e6;
     std::printf("threads %d: triad %.1f GB/s -> roofline %.0f MLUPS\n", threads, bw, roof);
+    // The triad's store reads its line first (write-allocate): it moves 32 B per element, not
+    // 24. The AA kernel of (a) stores into lines it has just loaded, so it can exceed the
+    // STREAM-counted roofline; this is the bound for it.
+    std::printf("  (bytes moved incl. the triad's write-allocate: %.1f GB/s -> %.0f MLUPS)\n",
+                bw * 32.0 / 24.0, roof * 32.0 / 24.0);
     if (!only || only == 'a') {
       const Result a = run_box(box_n, box_steps);
       std::printf(
