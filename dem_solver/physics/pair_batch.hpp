@@ -21,10 +21,10 @@ struct PairBatch {
   static constexpr int kMax = 32;  ///< lanes; a multiple of the widest vector (8 doubles)
   static constexpr int kPad = 8;   ///< lanes are evaluated in whole groups of kPad
   int m = 0;                       ///< lanes in use
-  // Inputs per lane: d = x_i - x_j, its squared length, reach = r_i + r_j, the radii, kappa,
-  // r_eff (rolling only), dv = v_i - v_j, the spins.
+  // Inputs per lane: d = x_i - x_j, its squared length, reach = r_i + r_j, the radii,
+  // dv = v_i - v_j, the spins (r_eff and kappa follow from the radii, in the lanes).
   alignas(64) double dx[kMax], dy[kMax], dz[kMax], d2[kMax], reach[kMax];
-  alignas(64) double ri[kMax], rj[kMax], kappa[kMax], reff[kMax];
+  alignas(64) double ri[kMax], rj[kMax];
   alignas(64) double dvx[kMax], dvy[kMax], dvz[kMax];
   alignas(64) double wix[kMax], wiy[kMax], wiz[kMax], wjx[kMax], wjy[kMax], wjz[kMax];
   // Outputs: force on i (j gets minus it), torques on i and j.
@@ -40,8 +40,7 @@ struct PairBatch {
     ri[e] = r_i;
     rj[e] = r_j;
   }
-  void set_motion(int e, const Vec3& v_i, const Vec3& w_i, const Vec3& v_j, const Vec3& w_j,
-                  double kap, double r_eff) {
+  void set_motion(int e, const Vec3& v_i, const Vec3& w_i, const Vec3& v_j, const Vec3& w_j) {
     const Vec3 dv = v_i - v_j;
     dvx[e] = dv.x;
     dvy[e] = dv.y;
@@ -52,8 +51,6 @@ struct PairBatch {
     wjx[e] = w_j.x;
     wjy[e] = w_j.y;
     wjz[e] = w_j.z;
-    kappa[e] = kap;
-    reff[e] = r_eff;
   }
   Vec3 force(int e) const { return {fx[e], fy[e], fz[e]}; }
   Vec3 torque_i(int e) const { return {tix[e], tiy[e], tiz[e]}; }
@@ -65,19 +62,19 @@ struct PairBatch {
     const int mp = (m + kPad - 1) / kPad * kPad;
     for (int e = m; e < mp; ++e) {
       set_geometry(e, {1.0, 0.0, 0.0}, 1.0, 1.0, 1.0);
-      set_motion(e, {}, {}, {}, {}, 0.0, 0.5);
+      set_motion(e, {}, {}, {}, {});
     }
-    const double a = law.p.damping_a, eta = law.p.shear_damping, mu = law.mu;
+    const double hf = law.hertz_factor, a = law.p.damping_a, eta = law.p.shear_damping;
     if (law.p.rolling_damping > 0.0 && law.p.rolling_friction > 0.0) {
-      lanes<true>(mp, a, eta, mu, law.p.rolling_damping, law.p.rolling_friction);
+      lanes<true>(mp, hf, a, eta, law.mu, law.p.rolling_damping, law.p.rolling_friction);
     } else {
-      lanes<false>(mp, a, eta, mu, 0.0, 0.0);
+      lanes<false>(mp, hf, a, eta, law.mu, 0.0, 0.0);
     }
   }
 
  private:
   template <bool kRolling>
-  void lanes(int mp, double a, double eta, double mu, double eta_r, double mu_r) {
+  void lanes(int mp, double hf, double a, double eta, double mu, double eta_r, double mu_r) {
 #pragma omp simd
     for (int e = 0; e < mp; ++e) {
       const double dist = std::sqrt(d2[e]);
@@ -87,6 +84,7 @@ struct PairBatch {
       // Surface velocity of i relative to j at the contact point: dv + w_i x (-r_i n) -
       // w_j x (r_j n).
       const double r_i = ri[e], r_j = rj[e];
+      const double reff = r_i * r_j / (r_i + r_j), kappa = hf * std::sqrt(reff);  // law.kappa
       const double vx =
           dvx[e] - r_i * (wiy[e] * nz - wiz[e] * ny) - r_j * (wjy[e] * nz - wjz[e] * ny);
       const double vy =
@@ -94,7 +92,7 @@ struct PairBatch {
       const double vz =
           dvz[e] - r_i * (wix[e] * ny - wiy[e] * nx) - r_j * (wjx[e] * ny - wjy[e] * nx);
       const double vn = vx * nx + vy * ny + vz * nz;
-      const double fn = std::max(kappa[e] * (xi * s - a * s * vn), 0.0);
+      const double fn = std::max(kappa * (xi * s - a * s * vn), 0.0);
       const double ux = vx - nx * vn, uy = vy - ny * vn, uz = vz - nz * vn;
       const double u = std::sqrt(ux * ux + uy * uy + uz * uz);
       const double ft = std::min(eta * u, mu * fn);
@@ -112,7 +110,7 @@ struct PairBatch {
         const double qn = qx * nx + qy * ny + qz * nz;
         const double px = qx - nx * qn, py = qy - ny * qn, pz = qz - nz * qn;
         const double lw = std::sqrt(px * px + py * py + pz * pz);
-        const double mr = std::min(eta_r * lw, mu_r * reff[e] * fn);
+        const double mr = std::min(eta_r * lw, mu_r * reff * fn);
         const double sr = lw > 0.0 ? -mr / (lw > 0.0 ? lw : 1.0) : 0.0;
         tix_ += px * sr;
         tiy_ += py * sr;

@@ -226,7 +226,6 @@ class World {
   double skin_ = 0.0;
   double disp2_ = 0.0;  // largest |x - x_at_build|^2, updated wherever x is predicted
   bool list_valid_ = false;
-  std::vector<double> pair_reff_, pair_kappa_;  // per pair, from the radii at rebuild
   std::vector<double> inv_mass_, inv_inertia_;  // per grain, at rebuild
   // per grain force and torque sums of the pass in progress
   std::vector<Vec3> fsum_, tsum_;

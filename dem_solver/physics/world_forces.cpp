@@ -106,13 +106,6 @@ void World::rebuild_neighbours() {
     inv_mass_[k] = 1.0 / s_.mass[k];
     inv_inertia_[k] = 1.0 / s_.inertia[k];
   }
-  pair_reff_.resize(np);
-  pair_kappa_.resize(np);
-  for (std::size_t p = 0; p < np; ++p) {
-    const double ri = s_.radius[pairs_.i[p]], rj = s_.radius[pairs_.j[p]];
-    pair_reff_[p] = ri * rj / (ri + rj);
-    pair_kappa_[p] = laws_[0].kappa(pair_reff_[p]);
-  }
 }
 
 void World::build_partition(int threads) {
@@ -174,7 +167,7 @@ std::size_t World::cross_pairs(int block) {
     }
     for (int e = 0; e < m; ++e) {
       const std::uint32_t p = cross_pair_[lane_c[e]], i = pairs_.i[p], j = pairs_.j[p];
-      batch.set_motion(e, s_.v[i], s_.w[i], s_.v[j], s_.w[j], pair_kappa_[p], pair_reff_[p]);
+      batch.set_motion(e, s_.v[i], s_.w[i], s_.v[j], s_.w[j]);
     }
     batch.m = m;
     batch.evaluate(law);
@@ -242,7 +235,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   auto evaluate = [&](int m) {
     for (int e = 0; e < m; ++e) {
       const std::uint32_t p = lane_p[e], i = pairs_.i[p], j = pairs_.j[p];
-      batch.set_motion(e, s_.v[i], s_.w[i], s_.v[j], s_.w[j], pair_kappa_[p], pair_reff_[p]);
+      batch.set_motion(e, s_.v[i], s_.w[i], s_.v[j], s_.w[j]);
     }
     batch.m = m;
     batch.evaluate(law);

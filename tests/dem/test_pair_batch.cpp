@@ -40,11 +40,10 @@ ContactResult scalar_law(const ContactLaw& law, const Pair& q) {
   return evaluate_contact(law, g, {q.vi, q.wi, q.vj, q.wj}, 1e-6, nullptr);
 }
 
-void fill(PairBatch& b, int e, const ContactLaw& law, const Pair& q) {
+void fill(PairBatch& b, int e, const Pair& q) {
   const Vec3 d = q.xi - q.xj;
-  const double reff = q.ri * q.rj / (q.ri + q.rj);
   b.set_geometry(e, d, norm2(d), q.ri, q.rj);
-  b.set_motion(e, q.vi, q.wi, q.vj, q.wj, law.kappa(reff), reff);
+  b.set_motion(e, q.vi, q.wi, q.vj, q.wj);
 }
 
 // Round-off only: the two codes order a few sums differently (|F| ~ 1e-2..1 N here, double
@@ -82,7 +81,7 @@ TEST(DemPairBatch, LanesMatchTheScalarLawForRandomPairs) {
       std::vector<Pair> pairs;
       for (int e = 0; e < m; ++e) {
         pairs.push_back(random_pair(rng));
-        fill(b, e, law, pairs.back());
+        fill(b, e, pairs.back());
       }
       b.m = m;
       b.evaluate(law);
@@ -102,9 +101,9 @@ TEST(DemPairBatch, CornerCasesOfTheLaw) {
   Pair sliding = head_on;  // fast tangential slip: Coulomb cap mu F_n
   sliding.vi = {0, 50.0, 0};
   PairBatch b;
-  fill(b, 0, law, head_on);
-  fill(b, 1, law, separating);
-  fill(b, 2, law, sliding);
+  fill(b, 0, head_on);
+  fill(b, 1, separating);
+  fill(b, 2, sliding);
   b.m = 3;
   b.evaluate(law);
   EXPECT_GT(b.fx[0], 0.0);
