@@ -273,17 +273,37 @@ void sweep_impl(SweepInput& in) {
         const int m1 = x_closed ? xhi : std::max(std::min(xhi, nx - 1), m0);
         bm[0] = bm[m1] = 0;
         if (vector_ok) {
-          // Byte arithmetic under omp simd (the 19 row pointers defeat the alias analysis):
-          // liquid is 1 and interface 2, so c - 1 <= 1 (unsigned) tests "fluid".
+          // Eight cells at a time in a word (rows of a free-surface scene are often shorter
+          // than one vector register of flags, so a vectorized byte loop ran its scalar tail:
+          // a fifth of the dam break's sweep, docs/lbm-performance.md "branch lbm-fs"). Per
+          // byte, with gas 0, liquid 1, interface 2, wall 3, outflow 4: bit 0 of b ^ (b >> 1)
+          // is "fluid", bit 0 of b & ~(b >> 1) is "liquid".
           const int v0 = std::max(m0, 1), v1 = std::max(std::min(m1, nx - 1), v0);
-#pragma omp simd
-          for (int x = v0; x < v1; ++x) {
-            unsigned ok = std::uint8_t(self[x]) == 1;
+          constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
+          auto word_mask = [&](int xw) DFB_LBM_INLINE {
+            std::uint64_t s;
+            std::memcpy(&s, self + xw, 8);
+            std::uint64_t ok = s & ~(s >> 1);
             static_for<kQ>([&](auto q) DFB_LBM_INLINE {
-              if constexpr (decltype(q)::value != 0)
-                ok &= std::uint8_t(std::uint8_t(frow[q][x - kC[q][0]]) - 1) <= 1;
+              if constexpr (decltype(q)::value != 0) {
+                std::uint64_t w;
+                std::memcpy(&w, frow[q] + xw - kC[q][0], 8);
+                ok &= w ^ (w >> 1);
+              }
             });
-            bm[x] = std::uint8_t(ok);
+            ok &= kOnes;
+            std::memcpy(bm + xw, &ok, 8);
+          };
+          int xm = v0;
+          for (; xm + 8 <= v1; xm += 8) word_mask(xm);
+          if (xm < v1 && v1 - v0 >= 8) {
+            word_mask(v1 - 8);  // overlaps the last word: same bytes again
+          } else {
+            for (; xm < v1; ++xm) {
+              bool ok = self[xm] == Cell::kLiquid;
+              for (int q = 1; q < kQ; ++q) ok = ok && is_fluid(frow[q][xm - kC[q][0]]);
+              bm[xm] = std::uint8_t(ok);
+            }
           }
           // The end cells of a closed x face (x_closed: nx >= kLanes >= 2).
           auto end_cell = [&](int x, int beyond) {
