@@ -107,26 +107,9 @@ void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& un
     const int z0 = lo(g.position.z, grid.origin.z, grid.nz);
     const int z1 = hi(g.position.z, grid.origin.z, grid.nz);
     const double r2 = g.radius * g.radius;
-    // Per row, only the cells within the sphere's chord, widened by a cell on either side and
-    // by a relative 1e-9 of r^2: every cell that the exact test below accepts lies inside, by a
-    // margin far above the rounding of d2 (a few ulps). Rows whose y-z distance alone exceeds
-    // the widened radius are skipped. The accepted cells and their order (z, y, x) are those of
-    // the whole bounding box.
-    const double r2_wide = r2 * (1.0 + 1e-9);
     for (int z = z0; z <= z1; ++z)
-      for (int y = y0; y <= y1; ++y) {
-        const Vec3 c0 = grid.centre(x0, y, z);
-        const double ry = c0.y - g.position.y, rz = c0.z - g.position.z;
-        const double ryz = ry * ry + rz * rz;
-        if (ryz > r2_wide) continue;
-        const double h = std::sqrt(r2_wide - ryz);
-        const int xa = std::max(
-            x0, int(std::clamp(std::floor((g.position.x - h - grid.origin.x) / dx - 0.5) - 1.0,
-                               -1.0, double(grid.nx))));
-        const int xb = std::min(
-            x1, int(std::clamp(std::ceil((g.position.x + h - grid.origin.x) / dx - 0.5) + 1.0, -1.0,
-                               double(grid.nx))));
-        for (int x = xa; x <= xb; ++x) {
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
           // The distance first: most cells of the bounding box are outside the sphere, and the
           // flag and slot loads are the expensive part.
           const Vec3 c = grid.centre(x, y, z);
@@ -149,7 +132,6 @@ void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& un
             map.best[s] = d2;
           }
         }
-      }
   }
   // Slots per grain (counting sort, slots increasing within a grain).
   map.first.assign(grains.size() + 1, 0);
