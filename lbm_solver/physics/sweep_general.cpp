@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lbm_solver/physics/bulk_lanes.hpp"
+#include "lbm_solver/physics/bulk_mask.hpp"
 #include "lbm_solver/physics/rheology.hpp"
 
 namespace dfb::lbm {
@@ -273,38 +274,8 @@ void sweep_impl(SweepInput& in) {
         const int m1 = x_closed ? xhi : std::max(std::min(xhi, nx - 1), m0);
         bm[0] = bm[m1] = 0;
         if (vector_ok) {
-          // Eight cells at a time in a word (rows of a free-surface scene are often shorter
-          // than one vector register of flags, so a vectorized byte loop ran its scalar tail:
-          // a fifth of the dam break's sweep, docs/lbm-performance.md "branch lbm-fs"). Per
-          // byte, with gas 0, liquid 1, interface 2, wall 3, outflow 4: bit 0 of b ^ (b >> 1)
-          // is "fluid", bit 0 of b & ~(b >> 1) is "liquid".
           const int v0 = std::max(m0, 1), v1 = std::max(std::min(m1, nx - 1), v0);
-          constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
-          auto word_mask = [&](int xw) DFB_LBM_INLINE {
-            std::uint64_t s;
-            std::memcpy(&s, self + xw, 8);
-            std::uint64_t ok = s & ~(s >> 1);
-            static_for<kQ>([&](auto q) DFB_LBM_INLINE {
-              if constexpr (decltype(q)::value != 0) {
-                std::uint64_t w;
-                std::memcpy(&w, frow[q] + xw - kC[q][0], 8);
-                ok &= w ^ (w >> 1);
-              }
-            });
-            ok &= kOnes;
-            std::memcpy(bm + xw, &ok, 8);
-          };
-          int xm = v0;
-          for (; xm + 8 <= v1; xm += 8) word_mask(xm);
-          if (xm < v1 && v1 - v0 >= 8) {
-            word_mask(v1 - 8);  // overlaps the last word: same bytes again
-          } else {
-            for (; xm < v1; ++xm) {
-              bool ok = self[xm] == Cell::kLiquid;
-              for (int q = 1; q < kQ; ++q) ok = ok && is_fluid(frow[q][xm - kC[q][0]]);
-              bm[xm] = std::uint8_t(ok);
-            }
-          }
+          bulk_mask(self, frow, v0, v1, bm);
           // The end cells of a closed x face (x_closed: nx >= kLanes >= 2).
           auto end_cell = [&](int x, int beyond) {
             bool ok = self[x] == Cell::kLiquid;

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
+#include "lbm_solver/physics/bulk_mask.hpp"
 #include "lbm_solver/physics/reference.hpp"
 #include "lbm_solver/physics/sweep_box.hpp"
 #include "scenes.hpp"
@@ -199,4 +201,48 @@ TEST(lbm_KernelsAgree, BulkGrainCellsMatchReference) {
     df = std::max({df, std::abs(fa[k].x - fb[k].x), std::abs(fa[k].y - fb[k].y),
                    std::abs(fa[k].z - fb[k].z)});
   EXPECT_LT(df, 1e-14);
+}
+
+// The word-wise bulk mask of the general sweep against the rule cell by cell, on random rows of
+// all five flag values (mostly liquid, so that bulk cells occur), for every row length and
+// range from 1 to 70 cells: the short ranges take the per-cell tail, the others whole words and
+// an overlapping last word. Exact: the mask is a classification. Bytes outside the range must
+// stay untouched.
+TEST(lbm_KernelsAgree, BulkMaskWordsEqualPerCellRule) {
+  std::mt19937 rng(4);
+  std::uniform_int_distribution<int> pick(0, 99);
+  auto flag = [&] {
+    const int r = pick(rng);  // 94 % liquid, 3 % interface, 1 % each of wall, outflow, gas
+    return r < 94 ? Cell::kLiquid : r < 96 ? Cell::kInterface : Cell(r - 96 == 3 ? 0 : r - 96 + 2);
+  };
+  int bulk = 0, other = 0;
+  for (int n = 2; n <= 72; ++n) {
+    for (int rep = 0; rep < 20; ++rep) {
+      std::vector<Cell> rows[9];
+      for (auto& r : rows) {
+        r.resize(std::size_t(n));
+        for (Cell& c : r) c = flag();
+      }
+      const Cell* frow[kQ];
+      for (int q = 0; q < kQ; ++q) frow[q] = rows[(kC[q][1] + 1) + 3 * (kC[q][2] + 1)].data();
+      const int v0 = 1 + pick(rng) % std::max(1, n / 4), v1 = std::max(v0, n - 1 - pick(rng) % 3);
+      std::vector<std::uint8_t> bm(std::size_t(n) + 1, 0xAA);
+      bulk_mask(frow[0], frow, v0, v1, bm.data());
+      for (int x = 0; x <= n; ++x) {
+        if (x < v0 || x >= v1) {
+          ASSERT_EQ(bm[x], 0xAA) << "n " << n << " x " << x;
+          continue;
+        }
+        bool ok = frow[0][x] == Cell::kLiquid;
+        for (int q = 1; q < kQ; ++q) {
+          const Cell c = frow[q][x - kC[q][0]];
+          ok = ok && (c == Cell::kLiquid || c == Cell::kInterface);
+        }
+        ASSERT_EQ(bm[x], ok ? 1 : 0) << "n " << n << " x " << x << " range " << v0 << " " << v1;
+        (ok ? bulk : other) += 1;
+      }
+    }
+  }
+  EXPECT_GT(bulk, 1000);  // both outcomes exercised
+  EXPECT_GT(other, 1000);
 }
