@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lbm_solver/physics/bulk_lanes.hpp"
+#include "lbm_solver/physics/bulk_mask.hpp"
 #include "lbm_solver/physics/rheology.hpp"
 
 namespace dfb::lbm {
@@ -273,18 +274,8 @@ void sweep_impl(SweepInput& in) {
         const int m1 = x_closed ? xhi : std::max(std::min(xhi, nx - 1), m0);
         bm[0] = bm[m1] = 0;
         if (vector_ok) {
-          // Byte arithmetic under omp simd (the 19 row pointers defeat the alias analysis):
-          // liquid is 1 and interface 2, so c - 1 <= 1 (unsigned) tests "fluid".
           const int v0 = std::max(m0, 1), v1 = std::max(std::min(m1, nx - 1), v0);
-#pragma omp simd
-          for (int x = v0; x < v1; ++x) {
-            unsigned ok = std::uint8_t(self[x]) == 1;
-            static_for<kQ>([&](auto q) DFB_LBM_INLINE {
-              if constexpr (decltype(q)::value != 0)
-                ok &= std::uint8_t(std::uint8_t(frow[q][x - kC[q][0]]) - 1) <= 1;
-            });
-            bm[x] = std::uint8_t(ok);
-          }
+          bulk_mask(self, frow, v0, v1, bm);
           // The end cells of a closed x face (x_closed: nx >= kLanes >= 2).
           auto end_cell = [&](int x, int beyond) {
             bool ok = self[x] == Cell::kLiquid;
