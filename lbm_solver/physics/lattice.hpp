@@ -37,6 +37,11 @@ inline constexpr std::array<double, kQ> kW = {
     1.0 / 36.0, 1.0 / 36.0, 1.0 / 36.0, 1.0 / 36.0, 1.0 / 36.0, 1.0 / 36.0, 1.0 / 36.0,
     1.0 / 36.0, 1.0 / 36.0, 1.0 / 36.0, 1.0 / 36.0, 1.0 / 36.0};
 
+/// Periodic index: a in [-n, 2n) mapped into [0, n) (a neighbour across a periodic face).
+constexpr int wrap(int a, int n) {
+  return a < 0 ? a + n : (a >= n ? a - n : a);
+}
+
 constexpr int opposite(int q) {
   return q == 0 ? 0 : (q % 2 == 1 ? q + 1 : q - 1);
 }

@@ -10,10 +10,6 @@ namespace {
 using simd::kLanes;
 using simd::V;
 
-inline int wrap(int a, int n) {
-  return a < 0 ? a + n : (a >= n ? a - n : a);
-}
-
 // Distributions of more than this many bytes per buffer do not stay in cache between steps:
 // then the stores bypass it (non-temporal). Below, a normal store keeps the next step's data in
 // cache, which is faster for small grids.

@@ -8,10 +8,6 @@ namespace {
 using simd::kLanes;
 using simd::V;
 
-inline int wrap(int a, int n) {
-  return a < 0 ? a + n : (a >= n ? a - n : a);
-}
-
 // Software prefetch distance [cells] (as sweep_box: the hardware prefetchers do not follow 19
 // streams), with write intent: every line read is written back by the same cell update.
 inline constexpr int kPrefetch = 64;

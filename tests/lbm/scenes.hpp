@@ -2,12 +2,22 @@
 // Small scenes shared by the LBM tests, in lattice-like SI units (dx = dt = 1 m, 1 s,
 // rho = 1 kg/m^3, so SI values equal lattice values unless a test says otherwise).
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "lbm_solver/physics/geometry.hpp"
 #include "lbm_solver/physics/solver.hpp"
 
 namespace dfb::lbm::test {
+
+/// Largest absolute difference of two equal-length arrays (distributions, fields).
+inline double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
 
 inline ModelSpec lattice_spec(double tau, Vec3 g = {}) {
   ModelSpec spec;

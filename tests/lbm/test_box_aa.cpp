@@ -33,12 +33,6 @@ void perturb(State& s) {
                          0.01 * std::sin(0.9 * x - 0.6 * y)});
 }
 
-double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
-}
-
 struct Size {
   int nx, ny, nz;
 };

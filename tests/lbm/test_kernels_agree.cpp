@@ -32,12 +32,6 @@ void perturb(State& s) {
       }
 }
 
-double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
-}
-
 void run_general(State& s, const LatticeModel& m, const SweepFeatures& ft, int steps,
                  const GrainMap* map = nullptr) {
   std::vector<double> other(s.f.size(), 0.0), rho(s.grid.cells());
