@@ -11,7 +11,11 @@ deposit (grains sorted by x, walking from the back wall while the gap to the nex
 below one largest diameter, so that a lone grain that bounced ahead does not count); H_f its
 height. Prints a = H_0/L_0, the runout (L_f - L_0)/L_0 and H_f/H_0, writes a PNG of the
 column and the deposit (side view) beside the published quasi-2D experiments, and with
---check exits non-zero unless the runout lies within the experiments' band (docs/dem.md)."""
+--check exits non-zero unless the runout lies within the experiments' band widened by twice
+the spread of one realization (--spread, relative standard deviation of the runout over
+realizations that differ only in the grains' random radii and placement: 0.08 for the shipped
+430-grain scene, measured over 8 seeds; the front of a deposit a few grains wide is a matter
+of a few grains, so one run's runout scatters as much; docs/dem.md)."""
 import argparse
 import glob
 import os
@@ -62,6 +66,8 @@ def main():
     ap.add_argument("--gate-time", type=float, default=0.45)
     ap.add_argument("--png", default=None, help="default RUN_DIR/collapse.png")
     ap.add_argument("--check", action="store_true")
+    ap.add_argument("--spread", type=float, default=0.08,
+                    help="relative standard deviation of one realization's runout")
     args = ap.parse_args()
     fr = frames(args.run_dir)
     before = [p for t, p in fr if t <= args.gate_time * (1 + 1e-9)]
@@ -98,9 +104,13 @@ def main():
         print("wrote " + png)
     except ImportError:
         print("matplotlib missing: no PNG (tools/setup installs python3-matplotlib)")
-    if args.check and not lo <= runout <= hi:
-        sys.exit("collapse_shape.py: runout %.3f outside the experiments' band [%.2f, %.2f]"
-                 % (runout, lo, hi))
+    tol = 2.0 * args.spread * runout
+    if args.check and not lo - tol <= runout <= hi + tol:
+        sys.exit("collapse_shape.py: runout %.3f outside the experiments' band [%.2f, %.2f] "
+                 "widened by twice one realization's spread (+-%.2f)" % (runout, lo, hi, tol))
+    if args.check:
+        print("runout within the experiments' band widened by +-%.2f (2 x %.0f %% spread)"
+              % (tol, 100 * args.spread))
 
 
 if __name__ == "__main__":
