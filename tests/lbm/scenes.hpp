@@ -90,4 +90,19 @@ inline State dam_break_state(const LatticeModel& m, int nx, int ny, int nz, int 
   return s;
 }
 
+/// Deterministic non-uniform flow on the liquid cells (equilibrium of a density and velocity
+/// wave), so that a wrong neighbour or a swapped direction changes a kernel's result.
+inline void perturb(State& s) {
+  const Grid& g = s.grid;
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t i = g.index(x, y, z);
+        if (s.flag[i] != Cell::kLiquid) continue;
+        set_equilibrium(s, i, 1.0 + 0.01 * std::sin(0.7 * x + 0.3 * z + 0.2 * y),
+                        {0.03 * std::sin(0.5 * y + 0.1 * x), 0.02 * std::cos(0.4 * z + x),
+                         0.01 * std::sin(0.9 * x - 0.6 * y)});
+      }
+}
+
 }  // namespace dfb::lbm::test

@@ -21,18 +21,6 @@ using namespace dfb::lbm::test;
 
 namespace {
 
-// Non-uniform flow (equilibrium of a density and velocity wave), so that a wrong neighbour or
-// a swapped direction changes the result.
-void perturb(State& s) {
-  const Grid& g = s.grid;
-  for (int z = 0; z < g.nz; ++z)
-    for (int y = 0; y < g.ny; ++y)
-      for (int x = 0; x < g.nx; ++x)
-        set_equilibrium(s, g.index(x, y, z), 1.0 + 0.01 * std::sin(0.7 * x + 0.3 * z + 0.2 * y),
-                        {0.03 * std::sin(0.5 * y + 0.1 * x), 0.02 * std::cos(0.4 * z + x),
-                         0.01 * std::sin(0.9 * x - 0.6 * y)});
-}
-
 struct Size {
   int nx, ny, nz;
 };

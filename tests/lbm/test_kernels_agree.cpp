@@ -18,20 +18,6 @@ using namespace dfb::lbm::test;
 
 namespace {
 
-// Deterministic non-trivial flow: equilibrium with a smooth velocity and density field.
-void perturb(State& s) {
-  const Grid& g = s.grid;
-  for (int z = 0; z < g.nz; ++z)
-    for (int y = 0; y < g.ny; ++y)
-      for (int x = 0; x < g.nx; ++x) {
-        const std::size_t i = g.index(x, y, z);
-        if (s.flag[i] != Cell::kLiquid) continue;
-        set_equilibrium(
-            s, i, 1.0 + 0.01 * std::sin(0.7 * x + 0.3 * z),
-            {0.03 * std::sin(0.5 * y), 0.02 * std::cos(0.4 * z + x), 0.01 * std::sin(0.9 * x)});
-      }
-}
-
 void run_general(State& s, const LatticeModel& m, const SweepFeatures& ft, int steps,
                  const GrainMap* map = nullptr) {
   std::vector<double> other(s.f.size(), 0.0), rho(s.grid.cells());
