@@ -14,9 +14,6 @@ struct ContactGeometry {
   double r_eff = 0.0;
   double arm_i = 0.0;
   double arm_j = 0.0;
-  double kappa = 0.0;  ///< law.kappa(r_eff) if the caller has it cached; 0: computed
-  /// sqrt(overlap) if the caller has it (the same bits: sqrt is exact); negative: computed.
-  double sqrt_overlap = -1.0;
 };
 
 /// Velocities of the two bodies (partner j: wall/node velocity, zero spin).

@@ -10,16 +10,10 @@
 
 namespace dfb::dem {
 
-/// With s = sqrt(overlap) given.
-DFB_DEM_INLINE double hertz_normal_force_ks(const ContactLaw& law, double kappa, double overlap,
-                                            double s, double overlap_rate) {
-  const double fn = kappa * (overlap * s + law.p.damping_a * s * overlap_rate);
-  return std::max(fn, 0.0);
-}
-
 DFB_DEM_INLINE double hertz_normal_force_k(const ContactLaw& law, double kappa, double overlap,
                                            double overlap_rate) {
-  return hertz_normal_force_ks(law, kappa, overlap, std::sqrt(overlap), overlap_rate);
+  const double s = std::sqrt(overlap);
+  return std::max(kappa * (overlap * s + law.p.damping_a * s * overlap_rate), 0.0);
 }
 
 DFB_DEM_INLINE double hertz_normal_force(const ContactLaw& law, double r_eff, double overlap,
@@ -69,10 +63,7 @@ DFB_DEM_INLINE ContactResult evaluate_contact(const ContactLaw& law, const Conta
   // Velocity of i's surface point relative to j's at the contact point.
   const Vec3 v_rel = (k.v_i + cross(k.w_i, n * (-g.arm_i))) - (k.v_j + cross(k.w_j, n * g.arm_j));
   const double vn = dot(v_rel, n);
-  const double kappa = g.kappa > 0.0 ? g.kappa : law.kappa(g.r_eff);
-  const double fn = g.sqrt_overlap >= 0.0
-                        ? hertz_normal_force_ks(law, kappa, g.overlap, g.sqrt_overlap, -vn)
-                        : hertz_normal_force_k(law, kappa, g.overlap, -vn);
+  const double fn = hertz_normal_force(law, g.r_eff, g.overlap, -vn);
   const Vec3 u_t = v_rel - n * vn;
   Vec3 ft;
   if (law.p.tangential == TangentialModel::kSpring && zeta != nullptr) {
