@@ -144,13 +144,26 @@ constexpr std::uint32_t kChunk = PairBatch::kMax;  // pairs tested at once in th
 DFB_DEM_INLINE bool touching(double dist2, double reach) {
   return !((dist2 >= reach * reach) | (dist2 <= 0.0));
 }
+// The law for lanes [0, m) of `batch`, whose geometry is set; lane e is list pair lane_p[e].
+// The one evaluation of both the cross-pair pass and the sweep, so a pair gives the same bits
+// whichever pass evaluates it.
+DFB_DEM_INLINE void evaluate_lanes(PairBatch& batch, int m, const std::uint32_t* lane_p,
+                                   const PairList& pairs, const GrainState& s,
+                                   const ContactLaw& law) {
+  for (int e = 0; e < m; ++e) {
+    const std::uint32_t i = pairs.i[lane_p[e]], j = pairs.j[lane_p[e]];
+    batch.set_motion(e, s.v[i], s.w[i], s.v[j], s.w[j]);
+  }
+  batch.m = m;
+  batch.evaluate(law);
+}
 }  // namespace
 
 std::size_t World::cross_pairs(int block) {
   const ContactLaw& law = laws_[0];
   std::size_t count = 0;
   PairBatch batch;
-  std::uint32_t lane_c[kChunk];
+  std::uint32_t lane_c[kChunk], lane_p[kChunk];
   const std::uint32_t c_end = cross_block_start_[block + 1];
   for (std::uint32_t c0 = cross_block_start_[block]; c0 < c_end; c0 += kChunk) {
     const std::uint32_t c1 = std::min(c_end, c0 + kChunk);
@@ -163,14 +176,10 @@ std::size_t World::cross_pairs(int block) {
       cross_touch_[c] = touch ? 1 : 0;
       batch.set_geometry(m, d, dist2, s_.radius[i], s_.radius[j]);
       lane_c[m] = c;
+      lane_p[m] = p;
       m += touch ? 1 : 0;
     }
-    for (int e = 0; e < m; ++e) {
-      const std::uint32_t p = cross_pair_[lane_c[e]], i = pairs_.i[p], j = pairs_.j[p];
-      batch.set_motion(e, s_.v[i], s_.w[i], s_.v[j], s_.w[j]);
-    }
-    batch.m = m;
-    batch.evaluate(law);
+    evaluate_lanes(batch, m, lane_p, pairs_, s_, law);
     for (int e = 0; e < m; ++e) {
       const std::uint32_t c = lane_c[e];
       cross_f_[c] = batch.force(e);
@@ -233,12 +242,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
     }
   };
   auto evaluate = [&](int m) {
-    for (int e = 0; e < m; ++e) {
-      const std::uint32_t p = lane_p[e], i = pairs_.i[p], j = pairs_.j[p];
-      batch.set_motion(e, s_.v[i], s_.w[i], s_.v[j], s_.w[j]);
-    }
-    batch.m = m;
-    batch.evaluate(law);
+    evaluate_lanes(batch, m, lane_p, pairs_, s_, law);
     out.grain += static_cast<std::size_t>(m);
   };
   // Lanes [e0, e1) and cross hits [c0, c1) into grain k's sums f, t and its partners', in pair
