@@ -58,17 +58,13 @@ StepFactors::StepFactors(double dt) : h(dt) {
   half_h = 0.5 * h;
 }
 
-namespace {
-constexpr long kRange = 256;  // grains per range of the parallel loops
-}
-
 void predict(Integrator kind, GrainState& s, double dt) {
   const StepFactors f(dt);
   const long n = static_cast<long>(s.size());
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long k = 0; k < n; k += kRange)
+  for (long k = 0; k < n; k += kRangeGrains)
     predict_range(kind, s, static_cast<std::size_t>(k),
-                  static_cast<std::size_t>(std::min(kRange, n - k)), f);
+                  static_cast<std::size_t>(std::min(kRangeGrains, n - k)), f);
 }
 
 void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
@@ -76,9 +72,9 @@ void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
   const StepFactors f(dt);
   const long n = static_cast<long>(s.size());
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long k = 0; k < n; k += kRange)
+  for (long k = 0; k < n; k += kRangeGrains)
     correct_range(kind, s, static_cast<std::size_t>(k),
-                  static_cast<std::size_t>(std::min(kRange, n - k)), acc.data() + k,
+                  static_cast<std::size_t>(std::min(kRangeGrains, n - k)), acc.data() + k,
                   ang_acc.data() + k, f);
 }
 

@@ -38,6 +38,9 @@ void correct(Integrator kind, GrainState& s, const std::vector<Vec3>& acc,
 // [k0, k0 + count) as flat loops over the components (3 count doubles per array, contiguous:
 // Vec3 is three doubles), which vectorize; every component gets the same operations wherever
 // a range starts or ends, so fused and separate steps give the same bits.
+/// Grains per range of the parallel predictor/corrector loops over all grains.
+inline constexpr long kRangeGrains = 256;
+
 namespace detail {
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
 [[gnu::always_inline]] inline double* flat(std::vector<Vec3>& v, std::size_t k0) {

@@ -47,11 +47,10 @@ void World::predict_all(double dt) {
   const StepFactors f(dt);
   const long n = static_cast<long>(s_.size());
   const bool track = x_at_build_.size() == s_.size();
-  constexpr long kRange = 256;  // grains per range (vectorized, integrator.hpp)
   double worst = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
-  for (long k0 = 0; k0 < n; k0 += kRange) {
-    const long k1 = std::min(n, k0 + kRange);
+  for (long k0 = 0; k0 < n; k0 += kRangeGrains) {
+    const long k1 = std::min(n, k0 + kRangeGrains);
     predict_range(cfg_.integrator, s_, static_cast<std::size_t>(k0),
                   static_cast<std::size_t>(k1 - k0), f);
     if (track)
