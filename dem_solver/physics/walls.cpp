@@ -161,6 +161,20 @@ void wall_contacts(const Wall& wall, const Vec3& centre, double radius, WallCont
       wall);
 }
 
+bool may_touch(const Wall& wall, const Vec3& centre, double reach) {
+  if (const auto* cyl = std::get_if<Cylinder>(&wall)) {
+    // The full pipe: the distance to it changes by at most the sphere's displacement, which
+    // does not hold for the cut (a sphere beside the rim touches the wall once it moves below).
+    const Vec3 a = unit(cyl->axis), rel = centre - cyl->point;
+    const double rho = norm(rel - a * dot(rel, a));
+    if (!(rho > 0.0)) return true;
+    return (cyl->inside ? cyl->radius - rho : rho - cyl->radius) < reach;
+  }
+  WallContacts wc;
+  wall_contacts(wall, centre, reach, wc);
+  return wc.size > 0;
+}
+
 void validate(const Wall& wall) {
   if (const auto* p = std::get_if<Plane>(&wall)) {
     if (!(norm2(p->normal) > 0.0)) bad("Plane.normal is zero or NaN; give a non-zero normal");

@@ -73,6 +73,12 @@ struct WallContacts {
 /// Appends the contacts of sphere (centre, radius) with `wall` to `out`.
 void wall_contacts(const Wall& wall, const Vec3& centre, double radius, WallContacts& out);
 
+/// Whether a sphere (centre, reach) may touch `wall`: true whenever wall_contacts would report
+/// a contact for that radius, and also for a cut cylinder's full pipe (the cut can start to
+/// apply when the sphere moves), so that `distance > reach` can be trusted to hold a contact
+/// off while the sphere and the wall each move by less than (reach - radius) / 2.
+bool may_touch(const Wall& wall, const Vec3& centre, double reach);
+
 /// Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection, 5.1.5).
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 

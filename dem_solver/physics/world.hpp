@@ -27,8 +27,10 @@ enum class Interaction { kGrainGrain = 0, kGrainWall = 1, kGrainNode = 2 };
 struct WorldConfig {
   Vec3 gravity{0.0, 0.0, -9.81};
   Integrator integrator = Integrator::kGear5;
-  double skin_factor = 0.1;             ///< Verlet skin = skin_factor * largest radius.
-  bool brute_force_neighbours = false;  ///< use the O(N^2) reference search (tests)
+  double skin_factor = 0.1;  ///< Verlet skin = skin_factor * largest radius.
+  /// The reference twin (tests): the O(N^2) pair search, and every wall tried for every grain
+  /// (no near-wall flags).
+  bool brute_force_neighbours = false;
   /// Rows are sorted in space (Morton order of cells of one grain diameter, ties by id) at the
   /// start of every step whose step count is a multiple of this (0: never), in systems of at
   /// least reorder_min_grains grains: list partners are then near in memory and the thread
@@ -192,6 +194,9 @@ class World {
   /// of the force evaluation, per-block load sums; then the loads and the work of the step.
   void begin_wall_step(double dt, int blocks);
   void end_wall_step(double dt);
+  /// Sets near_wall_ from the positions at the list build and the walls' offsets of this step,
+  /// unless the flags still hold (world_walls.cpp).
+  void refresh_wall_flags();
   void build_partition(int threads);
   /// Pair forces and per-grain pass over grains [b0, b1) (see world_forces.cpp).
   struct SweepCounts {
@@ -215,6 +220,11 @@ class World {
   // order after the sweep
   std::vector<Vec3> wall_shift_;
   std::vector<WallLoad> wall_block_;
+  // Per grain: whether it may touch a wall before the list is rebuilt (refresh_wall_flags);
+  // the walls' offsets when the flags were set. The sweep skips the walls of the others.
+  std::vector<unsigned char> near_wall_;
+  std::vector<Vec3> flag_shift_;
+  bool wall_flags_valid_ = false;
   GrainState s_;
   std::unordered_map<std::uint64_t, std::size_t> index_;
 

@@ -93,6 +93,7 @@ void World::rebuild_neighbours() {
   x_at_build_ = s_.x;
   disp2_ = 0.0;
   list_valid_ = true;
+  wall_flags_valid_ = false;
   part_valid_ = false;
   const std::size_t n = s_.size(), np = pairs_.size();
   row_start_.assign(n + 1, 0);
@@ -269,7 +270,8 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
     const double rad = s_.radius[k];
     // Walls at their position at the evaluation time (the grain shifted by -offset; a static
     // wall's offset is 0, so its bits are unchanged) and velocity (world_walls.cpp).
-    for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
+    const std::size_t nw = near_wall_[k] ? walls_.size() : 0;  // refresh_wall_flags
+    for (std::size_t wi = 0; wi < nw; ++wi) {
       WallContacts wc;
       wall_contacts(walls_[wi], s_.x[k] - wall_shift_[wi], rad, wc);
       for (int q = 0; q < wc.size; ++q) {
@@ -363,6 +365,7 @@ void World::forces_and_correct(double dt, bool apply_corrector, double predict_n
   if (!part_valid_ || part_threads_ != threads) build_partition(threads);
   node_forces_step(dt);
   begin_wall_step(dt, threads);
+  refresh_wall_flags();
   fsum_.resize(n);
   tsum_.resize(n);
   std::size_t grain = 0, wall = 0;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem_solver/physics/parallel.hpp"
 #include "dem_solver/physics/world.hpp"
 
 namespace dfb::dem {
@@ -25,6 +26,7 @@ void World::add_wall(const Wall& w, const Vec3& velocity) {
   walls_.push_back(w);
   wall_velocity_.push_back(velocity);
   wall_loads_.push_back({});
+  wall_flags_valid_ = false;
 }
 
 void World::truncate_walls(std::size_t count) {
@@ -32,6 +34,7 @@ void World::truncate_walls(std::size_t count) {
   walls_.resize(count);
   wall_velocity_.resize(count);
   wall_loads_.resize(count);
+  wall_flags_valid_ = false;
 }
 
 void World::reset_wall_loads() {
@@ -66,6 +69,29 @@ void World::begin_wall_step(double dt, int blocks) {
   wall_shift_.resize(m);
   for (std::size_t i = 0; i < m; ++i) wall_shift_[i] = wall_offset(i, t);
   wall_block_.assign(m * static_cast<std::size_t>(blocks), WallLoad{});
+}
+
+void World::refresh_wall_flags() {
+  // Between list builds a grain stays within skin/2 of x_at_build_ (needs_rebuild); the flags
+  // are reset when a wall has moved by skin/2 since they were set. A grain farther than
+  // radius + skin from a wall at the flags' time is then still apart from it: the distance to a
+  // wall changes by at most the grain's plus the wall's displacement (may_touch). The factor
+  // 1 + 1e-6 keeps round-off of the distances (~1e-16 of the coordinates) on the safe side.
+  const std::size_t m = walls_.size();
+  bool valid = wall_flags_valid_ && flag_shift_.size() == m && near_wall_.size() == s_.size();
+  for (std::size_t i = 0; valid && i < m; ++i)
+    valid = 4.0 * norm2(wall_shift_[i] - flag_shift_[i]) < skin_ * skin_;
+  if (valid) return;
+  const double margin = skin_ * (1.0 + 1e-6);
+  const long n = static_cast<long>(s_.size());
+  near_wall_.assign(s_.size(), cfg_.brute_force_neighbours ? 1 : 0);
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (long k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < m && !near_wall_[k]; ++i)
+      near_wall_[k] = may_touch(walls_[i], x_at_build_[k] - wall_shift_[i], s_.radius[k] + margin);
+  }
+  flag_shift_ = wall_shift_;
+  wall_flags_valid_ = true;
 }
 
 void World::end_wall_step(double dt) {

@@ -8,7 +8,7 @@ dfb_add_gtest(dem_verification_tests
   SOURCES test_hertz.cpp test_restitution.cpp test_oblique.cpp test_energy.cpp
           test_integrators.cpp test_nodes.cpp test_checkpoint.cpp test_threads.cpp
           test_collapse.cpp test_divergence.cpp test_reorder.cpp test_moving_walls.cpp
-          test_wall_loads.cpp test_node_reach.cpp test_stability.cpp test_dense_stability.cpp
+          test_wall_loads.cpp test_wall_flags.cpp test_node_reach.cpp test_stability.cpp test_dense_stability.cpp
   LIBS dfb_dem_physics dfb_dem_reach LABELS verification TIMEOUT 300)
 
 # The shipped granular column collapse, run alone (dem_solver run, the gate a removable wall)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "dem_solver/physics/walls.hpp"
 
@@ -60,6 +61,54 @@ TEST(DemWalls, CylinderOutside) {
   ASSERT_EQ(c.size, 1);
   EXPECT_NEAR(c[0].overlap, 0.1, 1e-12);
   EXPECT_NEAR(c[0].normal.x, 0.6, 1e-12);
+}
+
+// may_touch(wall, c, r + 2 delta) false must keep a sphere of radius r apart from the wall after
+// the sphere and the wall each move by less than delta (the sweep's near-wall flags rely on
+// it), and a contact for radius r must always be a may_touch. Random spheres around every wall
+// kind, including the cut half pipe's rim (a sphere beside it touches once it moves below).
+TEST(DemWalls, MayTouchHoldsUnderMovesSmallerThanItsMargin) {
+  const std::vector<Wall> walls = {
+      Plane{{0, 0, 0.1}, {0.2, 0.1, 1}},
+      Box{{-0.8, -0.7, -0.9}, {0.8, 0.7, 0.9}, true},
+      Box{{-0.3, -0.2, -0.4}, {0.3, 0.2, 0.4}, false},
+      Cylinder{{0, 0, 0}, {1, 0, 0}, 0.9, true, true, {0, 0, 1}},
+      Cylinder{{0, 0, 0}, {1, 0.2, 0}, 0.4, false, true, {0, 0.3, 1}},
+      TriMesh{{{-1, -1, 0}, {1, -1, 0.2}, {1, 1, 0}, {-1, 1, 0.3}}, {{{0, 1, 2}}, {{0, 2, 3}}}},
+  };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> pos(-1.1, 1.1), unit(-1.0, 1.0), rad(0.01, 0.1);
+  auto small_move = [&](double delta) {
+    Vec3 d;
+    do d = {unit(rng), unit(rng), unit(rng)};
+    while (norm2(d) > 1.0);
+    return d * delta;
+  };
+  for (std::size_t wi = 0; wi < walls.size(); ++wi) {
+    int far = 0, near = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+      const Vec3 c{pos(rng), pos(rng), pos(rng)};
+      const double r = rad(rng), delta = 0.5 * rad(rng);
+      WallContacts now;
+      wall_contacts(walls[wi], c, r, now);
+      if (now.size > 0) {
+        EXPECT_TRUE(may_touch(walls[wi], c, r)) << "wall " << wi;
+      }
+      if (may_touch(walls[wi], c, r + 2 * delta)) {
+        ++near;
+        continue;
+      }
+      ++far;
+      for (int m = 0; m < 8; ++m) {
+        WallContacts later;  // the sphere moved by < delta, the wall by < delta (c - shift)
+        wall_contacts(walls[wi], c + small_move(delta) - small_move(delta), r, later);
+        ASSERT_EQ(later.size, 0) << "wall " << wi << " centre " << c.x << " " << c.y << " " << c.z
+                                 << " r " << r << " delta " << delta;
+      }
+    }
+    EXPECT_GT(far, 1000) << "wall " << wi;  // both outcomes are exercised
+    EXPECT_GT(near, 1000) << "wall " << wi;
+  }
 }
 
 TEST(DemWalls, ClosestPointOnTriangleRegions) {
