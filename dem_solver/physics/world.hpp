@@ -205,7 +205,8 @@ class World {
   };
   /// corrector null: priming (accelerations only); next non-null: predict each grain after it.
   SweepCounts sweep(int block, double dt, const StepFactors* corrector, const StepFactors* next);
-  std::size_t cross_pairs(int block);  ///< returns the touching count
+  /// Evaluates cross pairs [c_begin, c_end); returns the touching count.
+  std::size_t cross_pairs(std::uint32_t c_begin, std::uint32_t c_end);
   void rebuild_index();
   bool reorder_due() const;
   void reorder_rows();  ///< see WorldConfig::reorder_interval (world_order.cpp)

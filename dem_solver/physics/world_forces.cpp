@@ -159,13 +159,12 @@ DFB_DEM_INLINE void evaluate_lanes(PairBatch& batch, int m, const std::uint32_t*
 }
 }  // namespace
 
-std::size_t World::cross_pairs(int block) {
+std::size_t World::cross_pairs(std::uint32_t c_begin, std::uint32_t c_end) {
   const ContactLaw& law = laws_[0];
   std::size_t count = 0;
   PairBatch batch;
   std::uint32_t lane_c[kChunk], lane_p[kChunk];
-  const std::uint32_t c_end = cross_block_start_[block + 1];
-  for (std::uint32_t c0 = cross_block_start_[block]; c0 < c_end; c0 += kChunk) {
+  for (std::uint32_t c0 = c_begin; c0 < c_end; c0 += kChunk) {
     const std::uint32_t c1 = std::min(c_end, c0 + kChunk);
     int m = 0;
     for (std::uint32_t c = c0; c < c1; ++c) {
@@ -377,11 +376,13 @@ void World::forces_and_correct(double dt, bool apply_corrector, double predict_n
 #pragma omp parallel num_threads(threads) if (threads > 1) reduction(+ : grain, wall) \
     reduction(max : disp2)
   {
-    // Blocks are dealt round-robin, so fewer threads than blocks (dynamic teams) still work.
+    // The cross pairs of all blocks (one array, block after block) in equal shares: each is
+    // evaluated alone, so who evaluates it does not change its bits. Blocks are dealt
+    // round-robin, so fewer threads than blocks (dynamic teams) still work.
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    for (int b = t; b < threads; b += nt) {
-      grain += cross_pairs(b);
-    }
+    const std::uint64_t nc = cross_block_start_[threads];
+    grain += cross_pairs(static_cast<std::uint32_t>(nc * t / nt),
+                         static_cast<std::uint32_t>(nc * (t + 1) / nt));
 #pragma omp barrier
     for (int b = t; b < threads; b += nt) {
       const SweepCounts sc = sweep(b, dt, corrector, next);
