@@ -104,6 +104,13 @@ void World::set_external_loads(std::span<const std::uint64_t> ids, std::span<con
     s_.ext_force[*k] = force[m];
     s_.ext_torque[*k] = torque[m];
   }
+  note_external_loads();
+}
+
+void World::note_external_loads() {
+  auto zero = [](const Vec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; };
+  has_ext_loads_ = !std::all_of(s_.ext_force.begin(), s_.ext_force.end(), zero) ||
+                   !std::all_of(s_.ext_torque.begin(), s_.ext_torque.end(), zero);
 }
 
 void World::begin_exchange(const NodeSet& nodes) {
@@ -169,6 +176,7 @@ void World::restore(const GrainState& s, const NodeSprings& springs, const NodeS
   exchange_time_ = in.exchange_time;
   node_work_ = in.node_work;
   node_power_ = in.node_power;
+  note_external_loads();
   rebuild_index();
   list_valid_ = false;
 }

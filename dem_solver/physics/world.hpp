@@ -31,7 +31,8 @@ struct WorldConfig {
   /// The reference twin (tests): the O(N^2) pair search, and every wall tried for every grain
   /// (no near-wall flags).
   bool brute_force_neighbours = false;
-  /// Rows are sorted in space (Morton order of cells of one grain diameter, ties by id) at the
+  /// Rows are sorted in space (slabs of cells of one grain diameter across the longest axis,
+  /// world_order.cpp; ties by id) at the
   /// start of every step whose step count is a multiple of this (0: never), in systems of at
   /// least reorder_min_grains grains: list partners are then near in memory and the thread
   /// blocks compact in space. Ids stay the identity; the schedule depends only on the step
@@ -258,6 +259,10 @@ class World {
 
   std::vector<Vec3> nf_, nt_;  // node contact force/torque per grain (if any nodes)
   bool has_node_forces_ = false;
+  // Whether any grain has a nonzero external load (set_external_loads, restore): the sweep
+  // reads the loads only then (a zero load adds nothing).
+  bool has_ext_loads_ = false;
+  void note_external_loads();
   double node_work_ = 0.0, node_power_ = 0.0;  // see node_work(); power at the last step
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

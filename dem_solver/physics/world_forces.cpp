@@ -203,7 +203,11 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   auto begin_sums = [&](std::size_t need) {
     for (; started < need; ++started) {
       const std::size_t q = started;
-      Vec3 f = s_.ext_force[q], t = s_.ext_torque[q];
+      Vec3 f, t;
+      if (has_ext_loads_) {
+        f = s_.ext_force[q];
+        t = s_.ext_torque[q];
+      }
       for (std::uint32_t e = cross_in_start_[q]; e < cross_in_start_[q + 1]; ++e) {
         const std::uint32_t cc = cross_in_[e];
         if (!cross_touch_[cc]) continue;

@@ -1,28 +1,23 @@
-// Spatial ordering of the grain rows of World (see WorldConfig::reorder_interval): Morton
-// (Z-order) code of each grain's cell, cells of edge 2 r_max + skin (the linked-cell size) over
-// the grains' bounding box, ties broken by id. The order is a function of positions and ids
-// only, not of the previous row order; applying it at step counts fixed by the configuration
-// keeps every run, and every restart, deterministic.
+// Spatial ordering of the grain rows of World (see WorldConfig::reorder_interval): slabs of
+// cells, cells of edge 2 r_max (1 + skin factor) over the grains' bounding box, numbered with
+// the longest axis of the box slowest and the shortest fastest (ties by axis x, y, z), ties
+// between grains of a cell broken by id. Touching grains are in neighbouring cells, so a pair's
+// rows are at most about two cross-sections of the box apart: the sweep's working set is
+// those two layers of grains (a few MB at 10^5 grains), streamed in order, and the thread
+// blocks are slabs across the longest axis, whose boundary (the cross pairs) is smallest. A
+// Morton (Z-order) code, used before 2026-12-14, puts some partners half the rows apart (the
+// first split of the code), which at 10^5 grains left the state's arrays missing the caches.
+// The order is a function of positions and ids only, not of the previous row order; applying
+// it at step counts fixed by the configuration keeps every run, and every restart,
+// deterministic.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
 #include "dem_solver/physics/world.hpp"
 
 namespace dfb::dem {
-
-namespace {
-// Spreads the low 21 bits of v so that there are two zero bits between each.
-std::uint64_t spread3(std::uint64_t v) {
-  v &= 0x1fffffULL;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-}  // namespace
 
 bool World::reorder_due() const {
   return cfg_.reorder_interval > 0 && s_.size() >= cfg_.reorder_min_grains &&
@@ -40,13 +35,19 @@ void World::reorder_rows() {
     hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
     rmax = std::max(rmax, s_.radius[k]);
   }
-  // A stray grain far away must not make the cells huge for the rest: cells are clamped to
-  // 2^21 per axis, the code's range; beyond that, far grains share the last cells.
+  // A stray grain far away must not make the numbers overflow: cells are clamped to 2^21 per
+  // axis (the key then stays below 2^63); beyond that, far grains share the last cells.
   const double h = std::max(2.0 * rmax * (1.0 + cfg_.skin_factor), 1e-300);
   constexpr double kMaxCell = 2097151.0;
   auto cell = [&](double v, double l) {
     return static_cast<std::uint64_t>(std::clamp(std::floor((v - l) / h), 0.0, kMaxCell));
   };
+  // Axes from the longest extent (slowest) to the shortest (fastest); stable: ties keep x, y, z.
+  std::array<int, 3> axis{0, 1, 2};
+  const Vec3 extent = hi - lo;
+  std::stable_sort(axis.begin(), axis.end(), [&](int a, int b) { return extent[a] > extent[b]; });
+  const std::uint64_t n_mid = cell(hi[axis[1]], lo[axis[1]]) + 1;
+  const std::uint64_t n_fast = cell(hi[axis[2]], lo[axis[2]]) + 1;
   struct Key {
     std::uint64_t code, id;
     std::uint32_t row;
@@ -54,9 +55,10 @@ void World::reorder_rows() {
   std::vector<Key> keys(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3& x = s_.x[k];
-    keys[k] = {
-        spread3(cell(x.x, lo.x)) | spread3(cell(x.y, lo.y)) << 1 | spread3(cell(x.z, lo.z)) << 2,
-        s_.id[k], static_cast<std::uint32_t>(k)};
+    const std::uint64_t slow = cell(x[axis[0]], lo[axis[0]]);
+    const std::uint64_t mid = cell(x[axis[1]], lo[axis[1]]);
+    const std::uint64_t fast = cell(x[axis[2]], lo[axis[2]]);
+    keys[k] = {(slow * n_mid + mid) * n_fast + fast, s_.id[k], static_cast<std::uint32_t>(k)};
   }
   std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
     return a.code != b.code ? a.code < b.code : a.id < b.id;

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 
+#include "dem_solver/physics/generate.hpp"
 #include "helpers.hpp"
 
 namespace dfb::dem {
@@ -41,9 +43,10 @@ TEST(DemReorder, RowsFollowSpaceAndIdsStayTheIdentity) {
   const double gap1 = mean_row_gap(w);
   std::cout << "[reorder] mean distance between consecutive rows " << gap0 << " -> " << gap1
             << " m\n";
-  // Morton order of cells of one diameter: consecutive rows are mostly neighbours (mean gap
-  // of a few diameters, 2 r = 0.01 m here) against a third of the box (~0.05 m) before.
-  EXPECT_LT(gap1, 0.25 * gap0);
+  // Slab order of cells of one diameter: consecutive rows are mostly neighbours (mean gap
+  // of a few diameters, 2 r = 0.01 m here, the jumps back at the ends of cell rows included:
+  // measured 0.026 m) against a third of the box (~0.1 m) before.
+  EXPECT_LT(gap1, 0.35 * gap0);
   ASSERT_EQ(w.grains().size(), x0.size());
   for (std::size_t k = 0; k < w.grains().size(); ++k) {
     const std::uint64_t id = w.grains().id[k];
@@ -51,6 +54,57 @@ TEST(DemReorder, RowsFollowSpaceAndIdsStayTheIdentity) {
     // one step moved the grain by ~v dt = 1e-5 m at most
     EXPECT_LT(norm(w.grains().x[k] - x0.at(id)), 1e-4);
   }
+}
+
+// The order's contract (world_order.cpp): cells of edge 2 r_max (1 + skin factor), the box's
+// longest axis slowest. A list pair's grains are in neighbouring cells, so the rows between
+// them lie in the first one's slab and the next: the rows of a pair are fewer apart than the
+// grains of the two most populated neighbouring slabs (measured: 110 rows apart at most
+// against the bound of 187, of 3000 rows). The former Morton order fails this test (checked),
+// its first split putting some partners about half the rows apart.
+TEST(DemReorder, PairPartnersAreWithinTwoSlabsOfRows) {
+  WorldConfig cfg;
+  cfg.reorder_interval = 1;
+  cfg.gravity = {0, 0, 0};
+  World w(cfg);
+  test::set_all(w, test::elastic(1e7));
+  GenerationSpec g;  // longest along y: the slabs are across y
+  g.region = {{0, 0, 0}, {0.06, 0.24, 0.04}};
+  g.count = 3000;
+  g.r_min = 0.002;
+  g.r_max = 0.003;
+  g.density = 2500;
+  std::mt19937_64 rng(3);
+  w.add_grains(generate_grains(g, rng));
+  w.step_n(1, 1e-7);  // step 0 sorts, then the list is built
+  const GrainState& s = w.grains();
+  double rmax = 0, lo = s.x[0].y;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    rmax = std::max(rmax, s.radius[k]);
+    lo = std::min(lo, s.x[k].y);
+  }
+  const double h = 2 * rmax * (1 + cfg.skin_factor);
+  std::map<long, std::size_t> per_slab;
+  std::vector<long> slab(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    slab[k] = static_cast<long>(std::floor((s.x[k].y - lo) / h));
+    ++per_slab[slab[k]];
+    if (k > 0) {
+      ASSERT_LE(slab[k - 1], slab[k]) << "rows not in slab order at row " << k;
+    }
+  }
+  std::size_t bound = 0;
+  for (const auto& [c, count] : per_slab)
+    bound = std::max(bound, count + (per_slab.count(c + 1) ? per_slab.at(c + 1) : 0));
+  const PairList& pl = w.pairs();
+  ASSERT_GT(pl.size(), s.size() / 2);  // a loose packing (34 % solid): ~0.75 pairs per grain
+  std::size_t widest = 0;
+  for (std::size_t p = 0; p < pl.size(); ++p)
+    widest =
+        std::max<std::size_t>(widest, pl.j[p] > pl.i[p] ? pl.j[p] - pl.i[p] : pl.i[p] - pl.j[p]);
+  std::cout << "[reorder] widest pair " << widest << " rows, bound " << bound << " of " << s.size()
+            << "\n";
+  EXPECT_LT(widest, bound);
 }
 
 // The same run with and without reordering: the same grains (by id) in the same places, up to
