@@ -96,8 +96,9 @@ struct Closing {
   GrainState grains;
 };
 
-template <class Setup>
-Closing run_closing(const Setup& setup, double duration) {
+// The same grains (radius 5 mm) and one moving wall in the flagged world and the reference.
+Closing run_closing(const Wall& wall, const Vec3& wall_velocity,
+                    const std::vector<GrainInit>& grains, double duration) {
   WorldConfig cfg, reference;
   cfg.gravity = reference.gravity = {0, 0, 0};
   reference.brute_force_neighbours = true;
@@ -107,7 +108,8 @@ Closing run_closing(const Setup& setup, double duration) {
     ContactParams p = test::elastic(1e7, 0.3);
     p.damping_a = 1e-4;
     test::set_all(*w, p);
-    setup(*w);
+    w->add_wall(wall, wall_velocity);
+    w->add_grains(grains);
     out.dt = contact_time_step(*w, 5.0).dt;
   }
   const int steps = static_cast<int>(std::ceil(duration / out.dt));
@@ -122,41 +124,26 @@ Closing run_closing(const Setup& setup, double duration) {
   return out;
 }
 
+GrainInit grain(int k, const Vec3& x, const Vec3& v) {
+  return {static_cast<std::uint64_t>(k), x, v, {}, 0.005, 2500};
+}
+
 TEST(DemWallFlags, PistonAndGrainsClosingAtTheMarginsLimit) {
-  const Closing c = run_closing(
-      [](World& w) {
-        w.add_wall(Plane{{0, 0, 0}, {1, 0, 0}}, {1.0, 0, 0});
-        std::vector<GrainInit> g;
-        for (int k = 0; k < 20; ++k)  // gaps 2 + 0.13 k mm, 12 mm apart in y: no grain pairs
-          g.push_back({static_cast<std::uint64_t>(k),
-                       {0.007 + 0.00013 * k, 0.012 * k, 0},
-                       {-1, 0, 0},
-                       {},
-                       0.005,
-                       2500});
-        w.add_grains(g);
-      },
-      0.004);
+  std::vector<GrainInit> g;
+  for (int k = 0; k < 20; ++k)  // gaps 2 + 0.13 k mm, 12 mm apart in y: no grain pairs
+    g.push_back(grain(k, {0.007 + 0.00013 * k, 0.012 * k, 0}, {-1, 0, 0}));
+  const Closing c = run_closing(Plane{{0, 0, 0}, {1, 0, 0}}, {1.0, 0, 0}, g, 0.004);
   EXPECT_TRUE(c.same);
   for (std::size_t i = 0; i < c.grains.size(); ++i)  // every grain was hit and moves away
     EXPECT_GT(c.grains.v[i].x, 0.0) << "grain " << c.grains.id[i];
 }
 
 TEST(DemWallFlags, FastBlockOntoGrainsAtRest) {
-  const Closing c = run_closing(
-      [](World& w) {
-        w.add_wall(Box{{-0.5, 0.5, 0.3}, {0.5, 0.7, 0.4}, false}, {0, 0, -3.0});
-        std::vector<GrainInit> g;
-        for (int k = 0; k < 10; ++k)  // gaps 0.6 + 0.35 k mm, beyond the skin of 0.5 mm
-          g.push_back({static_cast<std::uint64_t>(k),
-                       {0.012 * k, 0.6, 0.2944 - 0.00035 * k},
-                       {},
-                       {},
-                       0.005,
-                       2500});
-        w.add_grains(g);
-      },
-      0.003);
+  std::vector<GrainInit> g;
+  for (int k = 0; k < 10; ++k)  // gaps 0.6 + 0.35 k mm, beyond the skin of 0.5 mm
+    g.push_back(grain(k, {0.012 * k, 0.6, 0.2944 - 0.00035 * k}, {}));
+  const Closing c =
+      run_closing(Box{{-0.5, 0.5, 0.3}, {0.5, 0.7, 0.4}, false}, {0, 0, -3.0}, g, 0.003);
   EXPECT_TRUE(c.same);
   for (std::size_t i = 0; i < c.grains.size(); ++i)  // every grain was hit and moves down
     EXPECT_LT(c.grains.v[i].z, 0.0) << "grain " << c.grains.id[i];
