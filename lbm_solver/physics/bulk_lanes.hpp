@@ -29,29 +29,33 @@ inline DFB_LBM_INLINE V bulk_lanes(V* f, const BlockParams& p, const BlockGrains
   V u0 = jx * inv + 0.5 * p.g[0], u1 = jy * inv + 0.5 * p.g[1], u2 = jz * inv + 0.5 * p.g[2];
   V F0 = rho * p.g[0], F1 = rho * p.g[1], F2 = rho * p.g[2];
   V wp = V{} + p.omega, wm = V{} + (kTrt ? p.omega_m : p.omega);
-  bool grain[kLanes] = {};
+  // 1.0 on the grain lanes, 0.0 elsewhere: the per-lane choices below are vector selects.
+  V on = V{} + 0.0;
   if constexpr (kGrains) {
     bool any = false;
-    for (int l = 0; l < kLanes; ++l) any |= (grain[l] = gr.slot[l] >= 0);
+    for (int l = 0; l < kLanes; ++l) {
+      const bool g = gr.slot[l] >= 0;
+      on[l] = g ? 1.0 : 0.0;
+      any |= g;
+    }
     if (any) {
       // p = rho (u_g - u_f) relaxes the fluid to the grain (docs/lbm.md section 6); the
       // velocity is shifted by p / (2 rho), the lane relaxes at the grain rate. Vectorized with
       // zero p on the other lanes.
       const double gm = kTrt ? 1.0 / (0.5 + p.magic / (1.0 / p.grain_omega - 0.5)) : p.grain_omega;
-      V gx = V{} + 0.0, gy = gx, gz = gx, on = gx;
+      V gx = V{} + 0.0, gy = gx, gz = gx;
       for (int l = 0; l < kLanes; ++l) {
-        if (!grain[l]) continue;
+        if (gr.slot[l] < 0) continue;
         const Vec3 ug = gr.velocity[gr.slot[l]];
         gx[l] = ug.x;
         gy[l] = ug.y;
         gz[l] = ug.z;
-        on[l] = 1.0;
-        wp[l] = p.grain_omega;
-        wm[l] = gm;
       }
+      wp = on > 0.0 ? V{} + p.grain_omega : wp;
+      wm = on > 0.0 ? V{} + gm : wm;
       const V px = on * (rho * (gx - u0)), py = on * (rho * (gy - u1)), pz = on * (rho * (gz - u2));
       for (int l = 0; l < kLanes; ++l)
-        if (grain[l]) gr.force[gr.slot[l]] = Vec3{px[l], py[l], pz[l]};
+        if (gr.slot[l] >= 0) gr.force[gr.slot[l]] = Vec3{px[l], py[l], pz[l]};
       F0 += px;
       F1 += py;
       F2 += pz;
@@ -98,16 +102,14 @@ inline DFB_LBM_INLINE V bulk_lanes(V* f, const BlockParams& p, const BlockGrains
         qm <= tau_cap * gamma_c ? qm * (1.0 / tau_cap) : (qm - ys * (1.0 / kCs2)) * (1.0 / tau_pl);
     V tau = gamma > 0.0 ? qm / gamma : V{} + tau_cap;
     for (int l = from; l < to; ++l) {  // grain lanes keep grain_tau and are not counted
-      low += !grain[l] && tau[l] < p.tau_min;
-      high += !grain[l] && tau[l] > p.tau_max;
+      low += on[l] == 0.0 && tau[l] < p.tau_min;
+      high += on[l] == 0.0 && tau[l] > p.tau_max;
     }
     tau = tau < p.tau_min ? V{} + p.tau_min : (tau > p.tau_max ? V{} + p.tau_max : tau);
     // omega- = 1 / (1/2 + Lambda / (tau - 1/2)) with one division.
     const V rp = 1.0 / tau, rm = (tau - 0.5) / (0.5 * (tau - 0.5) + p.magic);
-    for (int l = 0; l < kLanes; ++l) {
-      wp[l] = grain[l] ? wp[l] : rp[l];
-      if constexpr (kTrt) wm[l] = grain[l] ? wm[l] : rm[l];
-    }
+    wp = on > 0.0 ? wp : rp;
+    if constexpr (kTrt) wm = on > 0.0 ? wm : rm;
     if constexpr (!kTrt) wm = wp;
   }
   // Collision with F general (see simd::collide_lanes for the algebra):

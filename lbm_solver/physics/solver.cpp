@@ -88,7 +88,17 @@ void Solver::set_grains(std::span<const GrainState> grains) {
                                         a.position.y == b.position.y &&
                                         a.position.z == b.position.z;
                                });
-  if (same) {
+  auto eq = [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  // Velocities and ids too: the very grains of the last call (a bed at rest re-sent every
+  // window), already validated and with the slot velocities in place.
+  const bool identical = same && std::equal(grains.begin(), grains.end(), grains_.begin(),
+                                            [&](const GrainState& a, const GrainState& b) {
+                                              return a.id == b.id && eq(a.velocity, b.velocity) &&
+                                                     eq(a.angular_velocity, b.angular_velocity);
+                                            });
+  if (identical) {
+    // nothing to do for the map
+  } else if (same) {
     update_grain_velocities(units_, grains, map_);  // validates first, may throw
   } else {
     map_valid_ = false;
