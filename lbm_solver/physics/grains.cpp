@@ -42,45 +42,69 @@ void check_all(std::span<const GrainState> grains,
   }
 }
 
-void slot_velocities(const Units& units, std::span<const GrainState> grains, GrainMap& map) {
-  const std::size_t n = map.cell.size();
-  map.velocity.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelSlots)
-  for (std::size_t s = 0; s < n; ++s) {
-    const GrainState& g = grains[map.grain[s]];
-    const Vec3& r = map.arm[s];
-    const Vec3& w = g.angular_velocity;
-    const Vec3 v{g.velocity.x + w.y * r.z - w.z * r.y, g.velocity.y + w.z * r.x - w.x * r.z,
-                 g.velocity.z + w.x * r.y - w.y * r.x};
-    map.velocity[s] = {units.velocity_to_lattice(v.x), units.velocity_to_lattice(v.y),
-                       units.velocity_to_lattice(v.z)};
-  }
+Vec3 rigid_velocity(const Units& units, const GrainState& g, const Vec3& r) {
+  const Vec3& w = g.angular_velocity;
+  const Vec3 v{g.velocity.x + w.y * r.z - w.z * r.y, g.velocity.y + w.z * r.x - w.x * r.z,
+               g.velocity.z + w.x * r.y - w.y * r.x};
+  return {units.velocity_to_lattice(v.x), units.velocity_to_lattice(v.y),
+          units.velocity_to_lattice(v.z)};
 }
 
-}  // namespace
+// Cells within kShell dx of a grain's surface (measured from the radius and position of its
+// last scan) are tested again at every update; the others cannot have crossed the surface while
+// the grain has moved and grown by less than kKeep dx in all since (half the shell: the factor
+// keeps far clear of round-off in the distance tests). Thinner shells test fewer cells per
+// update but scan again more often.
+constexpr double kShell = 0.3, kKeep = 0.5 * kShell;
 
-void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
-                std::span<const GrainState> grains, GrainMap& map) {
-  check_all(grains, map.ids);  // all checks before `map` changes
-  if (map.slot_of_cell.size() != grid.cells()) {
-    map.slot_of_cell.assign(grid.cells(), -1);
-  } else {
-    for (std::size_t c : map.cell) map.slot_of_cell[c] = -1;
-  }
-  map.cell.clear();
-  map.grain.clear();
-  map.arm.clear();
-  map.best.clear();  // per slot: squared distance to its grain centre
-  const double dx = grid.dx;
-  // Grains in the order of the cells holding their centres (clamped into the grid): neighbouring
-  // grains touch the same rows of slot_of_cell and flag, which then stay in cache (in list order
-  // the bounding boxes jump through the grid: a cache miss per row). A cell belongs to the grain
-  // with the smallest (squared distance, list index): the same owner in any visiting order.
+// Lists the non-wall cells of grain gi (increasing index) that lie inside it or within kShell dx
+// of its surface.
+void scan_grain(const Grid& grid, const std::vector<Cell>& flag, const GrainState& g, GrainMap& map,
+                std::size_t gi) {
+  const double dx = grid.dx, w = kShell * dx, reach = g.radius + w;
+  // Cell range of the bounding box of the sphere widened by the shell, clamped in floating
+  // point before the cast (a grain far outside the grid must not overflow an int). The centres
+  // outside the box lie farther than `reach` from the grain centre along an axis.
+  auto lo = [&](double c, double o, int n) {
+    return int(std::clamp(std::floor((c - reach - o) / dx - 0.5), 0.0, double(n)));
+  };
+  auto hi = [&](double c, double o, int n) {
+    return int(std::clamp(std::ceil((c + reach - o) / dx - 0.5), -1.0, double(n - 1)));
+  };
+  const int x0 = lo(g.position.x, grid.origin.x, grid.nx);
+  const int x1 = hi(g.position.x, grid.origin.x, grid.nx);
+  const int y0 = lo(g.position.y, grid.origin.y, grid.ny);
+  const int y1 = hi(g.position.y, grid.origin.y, grid.ny);
+  const int z0 = lo(g.position.z, grid.origin.z, grid.nz);
+  const int z1 = hi(g.position.z, grid.origin.z, grid.nz);
+  const double r2 = g.radius * g.radius, out2 = reach * reach;
+  const double in = std::max(0.0, g.radius - w), in2 = in * in;
+  std::vector<GrainMap::Entry>& out = map.entries[gi];
+  out.clear();
+  for (int z = z0; z <= z1; ++z)
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Vec3 c = grid.centre(x, y, z);
+        const Vec3 r{c.x - g.position.x, c.y - g.position.y, c.z - g.position.z};
+        const double d2 = r.x * r.x + r.y * r.y + r.z * r.z;
+        if (d2 > out2) continue;
+        const std::size_t idx = grid.index(x, y, z);
+        if (flag[idx] == Cell::kWall || flag[idx] == Cell::kOutflow) continue;
+        out.push_back({idx, c, d2 >= in2, d2 <= r2, -1});
+      }
+  map.ref_position[gi] = g.position;
+  map.ref_radius[gi] = g.radius;
+}
+
+// The grains in the order of the cells holding their centres (clamped into the grid), ties by
+// list index: neighbouring grains touch the same rows of the per-cell arrays, which then stay
+// in cache (in list order the grains jump through the grid: a cache miss per row).
+void sort_grains(const Grid& grid, std::span<const GrainState> grains, GrainMap& map) {
   map.order.resize(grains.size());
   for (std::size_t gi = 0; gi < grains.size(); ++gi) {
     const Vec3& p = grains[gi].position;
     auto cell = [&](double c, double o, int n) {
-      return std::size_t(std::clamp(std::floor((c - o) / dx), 0.0, double(n - 1)));
+      return std::size_t(std::clamp(std::floor((c - o) / grid.dx), 0.0, double(n - 1)));
     };
     const std::size_t key =
         cell(p.x, grid.origin.x, grid.nx) +
@@ -89,66 +113,105 @@ void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& un
     map.order[gi] = {key, std::int32_t(gi)};
   }
   std::sort(map.order.begin(), map.order.end());
-  for (const auto& [key, gi32] : map.order) {
-    const std::int32_t gi = gi32;
-    const GrainState& g = grains[gi];
-    // Cell range of the bounding box, clamped in floating point before the cast (a grain far
-    // outside the grid must not overflow an int).
-    auto lo = [&](double c, double o, int n) {
-      return int(std::clamp(std::floor((c - g.radius - o) / dx - 0.5), 0.0, double(n)));
-    };
-    auto hi = [&](double c, double o, int n) {
-      return int(std::clamp(std::ceil((c + g.radius - o) / dx - 0.5), -1.0, double(n - 1)));
-    };
-    const int x0 = lo(g.position.x, grid.origin.x, grid.nx);
-    const int x1 = hi(g.position.x, grid.origin.x, grid.nx);
-    const int y0 = lo(g.position.y, grid.origin.y, grid.ny);
-    const int y1 = hi(g.position.y, grid.origin.y, grid.ny);
-    const int z0 = lo(g.position.z, grid.origin.z, grid.nz);
-    const int z1 = hi(g.position.z, grid.origin.z, grid.nz);
-    const double r2 = g.radius * g.radius;
-    for (int z = z0; z <= z1; ++z)
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          // The distance first: most cells of the bounding box are outside the sphere, and the
-          // flag and slot loads are the expensive part.
-          const Vec3 c = grid.centre(x, y, z);
-          const Vec3 r{c.x - g.position.x, c.y - g.position.y, c.z - g.position.z};
-          const double d2 = r.x * r.x + r.y * r.y + r.z * r.z;
-          if (d2 > r2) continue;
-          const std::size_t idx = grid.index(x, y, z);
-          if (flag[idx] == Cell::kWall || flag[idx] == Cell::kOutflow) continue;
-          std::int32_t s = map.slot_of_cell[idx];
-          if (s < 0) {
-            s = std::int32_t(map.cell.size());
-            map.slot_of_cell[idx] = s;
-            map.cell.push_back(idx);
-            map.grain.push_back(gi);
-            map.arm.push_back(r);
-            map.best.push_back(d2);
-          } else if (d2 < map.best[s] || (d2 == map.best[s] && gi < map.grain[s])) {
-            map.grain[s] = gi;
-            map.arm[s] = r;
-            map.best[s] = d2;
-          }
-        }
+}
+
+// fresh: all grains scanned again; else those that moved or grew by kKeep dx or more, and the
+// shell cells of the others tested again.
+void update_map(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
+                std::span<const GrainState> grains, GrainMap& map, bool fresh) {
+  check_all(grains, map.ids);  // all checks before `map` changes
+  const std::size_t cells = grid.cells(), n = grains.size();
+  if (map.slot_of_cell.size() != cells) {
+    map.slot_of_cell.assign(cells, -1);
+    fresh = true;
+  } else {
+    for (std::size_t c : map.cell) map.slot_of_cell[c] = -1;
   }
-  // Slots per grain (counting sort, slots increasing within a grain).
-  map.first.assign(grains.size() + 1, 0);
-  for (std::int32_t gi : map.grain) ++map.first[std::size_t(gi) + 1];
-  for (std::size_t i = 0; i < grains.size(); ++i) map.first[i + 1] += map.first[i];
-  map.slots.resize(map.cell.size());
-  map.order.resize(grains.size());  // reused as the fill position per grain
-  for (std::size_t i = 0; i < grains.size(); ++i) map.order[i].first = std::size_t(map.first[i]);
-  for (std::size_t s = 0; s < map.cell.size(); ++s)
-    map.slots[map.order[std::size_t(map.grain[s])].first++] = std::int32_t(s);
-  slot_velocities(units, grains, map);
+  if (map.entries.size() != n) fresh = true;
+  map.entries.resize(n);
+  map.ref_position.resize(n);
+  map.ref_radius.resize(n);
+  map.claims.clear();
+  sort_grains(grid, grains, map);
+  // Per grain: its cells, then its claims. A cell goes to the smallest (distance^2, list
+  // index), whatever the visiting order.
+  for (const auto& [key, gi32] : map.order) {
+    const std::size_t gi = std::size_t(gi32);
+    const GrainState& g = grains[gi];
+    const Vec3& p = g.position;
+    bool keep = !fresh;
+    if (keep) {
+      const Vec3& q = map.ref_position[gi];
+      const double dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
+      const double moved =
+          std::sqrt(dx * dx + dy * dy + dz * dz) + std::abs(g.radius - map.ref_radius[gi]);
+      keep = moved < kKeep * grid.dx;
+    }
+    if (!keep) scan_grain(grid, flag, g, map, gi);
+    const double r2 = g.radius * g.radius;
+    for (GrainMap::Entry& e : map.entries[gi]) {
+      const Vec3 r{e.centre.x - p.x, e.centre.y - p.y, e.centre.z - p.z};
+      const double d2 = r.x * r.x + r.y * r.y + r.z * r.z;
+      e.inside = !e.shell || d2 <= r2;  // the same test as the scan; deep cells stay inside
+      if (!e.inside) continue;
+      // slot_of_cell holds the index of the cell's claim until the slots are laid out.
+      std::int32_t& k = map.slot_of_cell[e.cell];
+      if (k < 0) {
+        k = std::int32_t(map.claims.size());
+        map.claims.push_back({gi32, d2});
+      } else {
+        GrainMap::Claim& c = map.claims[std::size_t(k)];
+        if (d2 < c.best || (d2 == c.best && gi32 < c.grain)) c = {gi32, d2};
+      }
+      e.claim = k;
+    }
+  }
+  // The slots in the canonical layout: one per claimed cell.
+  const std::size_t slots = map.claims.size();
+  map.cell.resize(slots);
+  map.grain.resize(slots);
+  map.arm.resize(slots);
+  map.velocity.resize(slots);
+  map.slot_begin.resize(n);
+  map.slot_end.resize(n);
+  std::int32_t s = 0;
+  for (const auto& [key, gi] : map.order) {
+    map.slot_begin[std::size_t(gi)] = s;
+    const GrainState& g = grains[std::size_t(gi)];
+    for (const GrainMap::Entry& e : map.entries[std::size_t(gi)]) {
+      if (!e.inside || map.claims[std::size_t(e.claim)].grain != gi) continue;
+      const Vec3 r{e.centre.x - g.position.x, e.centre.y - g.position.y, e.centre.z - g.position.z};
+      map.slot_of_cell[e.cell] = s;
+      map.cell[std::size_t(s)] = e.cell;
+      map.grain[std::size_t(s)] = gi;
+      map.arm[std::size_t(s)] = r;
+      map.velocity[std::size_t(s)] = rigid_velocity(units, g, r);
+      ++s;
+    }
+    map.slot_end[std::size_t(gi)] = s;
+  }
+}
+
+}  // namespace
+
+void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
+                std::span<const GrainState> grains, GrainMap& map) {
+  update_map(grid, flag, units, grains, map, true);
+}
+
+void remap_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
+                  std::span<const GrainState> grains, GrainMap& map) {
+  update_map(grid, flag, units, grains, map, false);
 }
 
 void update_grain_velocities(const Units& units, std::span<const GrainState> grains,
                              GrainMap& map) {
   check_all(grains, map.ids);
-  slot_velocities(units, grains, map);
+  const std::size_t n = map.cell.size();
+  map.velocity.resize(n);
+#pragma omp parallel for schedule(static) if (n >= kParallelSlots)
+  for (std::size_t s = 0; s < n; ++s)
+    map.velocity[s] = rigid_velocity(units, grains[map.grain[s]], map.arm[s]);
 }
 
 }  // namespace dfb::lbm

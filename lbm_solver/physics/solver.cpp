@@ -101,8 +101,14 @@ void Solver::set_grains(std::span<const GrainState> grains) {
   } else if (same) {
     update_grain_velocities(units_, grains, map_);  // validates first, may throw
   } else {
+    // Validates first, may throw. A valid map is updated where grains moved (same bits as a
+    // fresh one); after restore() (wall flags may differ) all grains are mapped again.
+    const bool incremental = map_valid_;
     map_valid_ = false;
-    map_grains(state_.grid, state_.flag, units_, grains, map_);  // validates first, may throw
+    if (incremental)
+      remap_grains(state_.grid, state_.flag, units_, grains, map_);
+    else
+      map_grains(state_.grid, state_.flag, units_, grains, map_);
     map_valid_ = true;
   }
   grains_.assign(grains.begin(), grains.end());
@@ -159,23 +165,26 @@ void Solver::step() {
   state_.clamp_high += in.clamp_high;
   if (features_.free_surface) convert_cells(state_, other_, rho_, model_, conversion_);
   if (features_.grains) {
-    // Per grain over its slots in slot order (GrainMap::slots): the same sums, in the same
-    // order, whatever the number of threads.
+    // Per grain over its slots, which are in increasing cell index (GrainMap's canonical
+    // layout): the same sums, in the same order, whatever the number of threads and however
+    // the map was built. Summed in lattice units and converted once per grain (linear).
     const std::int64_t ng = std::int64_t(grains_.size());
 #pragma omp parallel for schedule(static) if (map_.cell.size() >= kParallelSlots)
     for (std::int64_t i = 0; i < ng; ++i) {
-      Vec3 fs = force_sum_[i], ts = torque_sum_[i];
-      for (std::int32_t j = map_.first[i]; j < map_.first[i + 1]; ++j) {
-        const std::size_t k = std::size_t(map_.slots[j]);
+      Vec3 ps{}, ts{};
+      for (std::int32_t k = map_.slot_begin[i]; k < map_.slot_end[i]; ++k) {
         const Vec3 p = slot_force_[k];
-        const Vec3 fg{-units_.force_to_si(p.x), -units_.force_to_si(p.y), -units_.force_to_si(p.z)};
         const Vec3 r = map_.arm[k];
-        fs = {fs.x + fg.x, fs.y + fg.y, fs.z + fg.z};
-        ts = {ts.x + r.y * fg.z - r.z * fg.y, ts.y + r.z * fg.x - r.x * fg.z,
-              ts.z + r.x * fg.y - r.y * fg.x};
+        ps = {ps.x + p.x, ps.y + p.y, ps.z + p.z};
+        ts = {ts.x + r.y * p.z - r.z * p.y, ts.y + r.z * p.x - r.x * p.z,
+              ts.z + r.x * p.y - r.y * p.x};
       }
-      force_sum_[i] = fs;
-      torque_sum_[i] = ts;
+      // The grain gets -p: F = -sum p, T = -sum r x p.
+      const Vec3 f = force_sum_[i], t = torque_sum_[i];
+      force_sum_[i] = {f.x - units_.force_to_si(ps.x), f.y - units_.force_to_si(ps.y),
+                       f.z - units_.force_to_si(ps.z)};
+      torque_sum_[i] = {t.x - units_.force_to_si(ts.x), t.y - units_.force_to_si(ts.y),
+                        t.z - units_.force_to_si(ts.z)};
     }
     ++window_steps_;
   }
