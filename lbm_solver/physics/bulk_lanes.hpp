@@ -13,11 +13,51 @@
 //       the IBM force density of every grain lane.
 
 #include <cstdint>
+#include <cstring>
 
 #include "lbm_solver/physics/collide_block.hpp"
 #include "lbm_solver/physics/simd.hpp"
 
 namespace dfb::lbm::simd {
+
+typedef std::int32_t VI __attribute__((vector_size(kLanes * sizeof(std::int32_t))));
+
+// Grain forcing of the lanes with on = 1 (docs/lbm.md section 6): p = rho (u_g - u_f) relaxes
+// the fluid to the grain; the velocity is shifted by p / (2 rho), the lane relaxes at the grain
+// rate; zero p on the other lanes. st = {u0, u1, u2, F0, F1, F2, omega+, omega-}, updated.
+template <bool kTrt>
+inline DFB_LBM_INLINE void grain_lanes(const BlockParams& p, const BlockGrains& gr, const V& on,
+                                       const V& rho, const V& inv, V* st) {
+  const double gm = kTrt ? 1.0 / (0.5 + p.magic / (1.0 / p.grain_omega - 0.5)) : p.grain_omega;
+  // Gathered into plain arrays and loaded once: writing lanes of a vector one by one goes
+  // through the stack with a stalled reload per lane.
+  alignas(64) double ga[3][kLanes] = {};
+  for (int l = 0; l < kLanes; ++l) {
+    if (gr.slot[l] < 0) continue;
+    const Vec3 ug = gr.velocity[gr.slot[l]];
+    ga[0][l] = ug.x;
+    ga[1][l] = ug.y;
+    ga[2][l] = ug.z;
+  }
+  const V gx = load(ga[0]), gy = load(ga[1]), gz = load(ga[2]);
+  st[6] = on > 0.0 ? V{} + p.grain_omega : st[6];
+  st[7] = on > 0.0 ? V{} + gm : st[7];
+  const V px = on * (rho * (gx - st[0])), py = on * (rho * (gy - st[1])),
+          pz = on * (rho * (gz - st[2]));
+  alignas(64) double pa[3][kLanes];
+  store(pa[0], px);
+  store(pa[1], py);
+  store(pa[2], pz);
+  for (int l = 0; l < kLanes; ++l)
+    if (gr.slot[l] >= 0) gr.force[gr.slot[l]] = Vec3{pa[0][l], pa[1][l], pa[2][l]};
+  st[3] += px;
+  st[4] += py;
+  st[5] += pz;
+  const V h = 0.5 * inv;
+  st[0] += px * h;
+  st[1] += py * h;
+  st[2] += pz * h;
+}
 
 template <bool kTrt, bool kRheo, bool kGrains>
 inline DFB_LBM_INLINE V bulk_lanes(V* f, const BlockParams& p, const BlockGrains& gr, int from,
@@ -32,37 +72,24 @@ inline DFB_LBM_INLINE V bulk_lanes(V* f, const BlockParams& p, const BlockGrains
   // 1.0 on the grain lanes, 0.0 elsewhere: the per-lane choices below are vector selects.
   V on = V{} + 0.0;
   if constexpr (kGrains) {
-    bool any = false;
-    for (int l = 0; l < kLanes; ++l) {
-      const bool g = gr.slot[l] >= 0;
-      on[l] = g ? 1.0 : 0.0;
-      any |= g;
-    }
-    if (any) {
-      // p = rho (u_g - u_f) relaxes the fluid to the grain (docs/lbm.md section 6); the
-      // velocity is shifted by p / (2 rho), the lane relaxes at the grain rate. Vectorized with
-      // zero p on the other lanes.
-      const double gm = kTrt ? 1.0 / (0.5 + p.magic / (1.0 / p.grain_omega - 0.5)) : p.grain_omega;
-      V gx = V{} + 0.0, gy = gx, gz = gx;
-      for (int l = 0; l < kLanes; ++l) {
-        if (gr.slot[l] < 0) continue;
-        const Vec3 ug = gr.velocity[gr.slot[l]];
-        gx[l] = ug.x;
-        gy[l] = ug.y;
-        gz[l] = ug.z;
-      }
-      wp = on > 0.0 ? V{} + p.grain_omega : wp;
-      wm = on > 0.0 ? V{} + gm : wm;
-      const V px = on * (rho * (gx - u0)), py = on * (rho * (gy - u1)), pz = on * (rho * (gz - u2));
-      for (int l = 0; l < kLanes; ++l)
-        if (gr.slot[l] >= 0) gr.force[gr.slot[l]] = Vec3{px[l], py[l], pz[l]};
-      F0 += px;
-      F1 += py;
-      F2 += pz;
-      const V h = 0.5 * inv;
-      u0 += px * h;
-      u1 += py * h;
-      u2 += pz * h;
+    VI s;
+    std::memcpy(&s, gr.slot, sizeof s);
+    on = __builtin_convertvector(s >= 0, V) * -1.0;  // true is -1
+    std::int32_t all = -1;                           // sign bit set in all slots: no grain lane
+    for (int l = 0; l < kLanes; ++l) all &= s[l];
+    if (all >= 0) {
+      // Out of line: the blocks with grain lanes are a minority, and inlined the gather and
+      // scatter cost the whole kernel registers.
+      V st[8] = {u0, u1, u2, F0, F1, F2, wp, wm};
+      grain_lanes<kTrt>(p, gr, on, rho, inv, st);
+      u0 = st[0];
+      u1 = st[1];
+      u2 = st[2];
+      F0 = st[3];
+      F1 = st[4];
+      F2 = st[5];
+      wp = st[6];
+      wm = st[7];
     }
   }
   const V us = 1.5 * (u0 * u0 + u1 * u1 + u2 * u2);

@@ -90,7 +90,7 @@ void scan_grain(const Grid& grid, const std::vector<Cell>& flag, const GrainStat
         if (d2 > out2) continue;
         const std::size_t idx = grid.index(x, y, z);
         if (flag[idx] == Cell::kWall || flag[idx] == Cell::kOutflow) continue;
-        out.push_back({idx, c, d2 >= in2, d2 <= r2, -1});
+        out.push_back({idx, c, d2 >= in2, d2 <= r2});
       }
   map.ref_position[gi] = g.position;
   map.ref_radius[gi] = g.radius;
@@ -158,38 +158,62 @@ void update_map(const Grid& grid, const std::vector<Cell>& flag, const Units& un
       std::int32_t& k = map.slot_of_cell[e.cell];
       if (k < 0) {
         k = std::int32_t(map.claims.size());
-        map.claims.push_back({gi32, d2});
+        map.claims.push_back({e.cell, e.centre, gi32, d2});
       } else {
         GrainMap::Claim& c = map.claims[std::size_t(k)];
-        if (d2 < c.best || (d2 == c.best && gi32 < c.grain)) c = {gi32, d2};
+        if (d2 < c.best || (d2 == c.best && gi32 < c.grain)) {
+          c.grain = gi32;
+          c.best = d2;
+        }
       }
-      e.claim = k;
     }
   }
-  // The slots in the canonical layout: one per claimed cell.
-  const std::size_t slots = map.claims.size();
+  // The slots in the canonical layout, one per claimed cell in increasing cell index: counting
+  // sort by row, then by x within the row (a few cells per row and grain).
+  const std::size_t slots = map.claims.size(), nx = std::size_t(grid.nx);
+  const std::size_t rows = std::size_t(grid.ny) * std::size_t(grid.nz);
+  map.row_start.assign(rows + 1, 0);
+  for (const GrainMap::Claim& c : map.claims) ++map.row_start[c.cell / nx + 1];
+  for (std::size_t r = 0; r < rows; ++r) map.row_start[r + 1] += map.row_start[r];
+  map.sorted.resize(slots);
+  for (std::size_t k = 0; k < slots; ++k)
+    map.sorted[std::size_t(map.row_start[map.claims[k].cell / nx]++)] = std::int32_t(k);
+  // row_start[r] is now the end of row r; rows are sorted by insertion within themselves.
+  std::size_t begin = 0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t end = std::size_t(map.row_start[r]);
+    for (std::size_t i = begin + 1; i < end; ++i) {
+      const std::int32_t v = map.sorted[i];
+      const std::size_t cv = map.claims[std::size_t(v)].cell;
+      std::size_t j = i;
+      for (; j > begin && map.claims[std::size_t(map.sorted[j - 1])].cell > cv; --j)
+        map.sorted[j] = map.sorted[j - 1];
+      map.sorted[j] = v;
+    }
+    begin = end;
+  }
   map.cell.resize(slots);
   map.grain.resize(slots);
   map.arm.resize(slots);
   map.velocity.resize(slots);
-  map.slot_begin.resize(n);
-  map.slot_end.resize(n);
-  std::int32_t s = 0;
-  for (const auto& [key, gi] : map.order) {
-    map.slot_begin[std::size_t(gi)] = s;
-    const GrainState& g = grains[std::size_t(gi)];
-    for (const GrainMap::Entry& e : map.entries[std::size_t(gi)]) {
-      if (!e.inside || map.claims[std::size_t(e.claim)].grain != gi) continue;
-      const Vec3 r{e.centre.x - g.position.x, e.centre.y - g.position.y, e.centre.z - g.position.z};
-      map.slot_of_cell[e.cell] = s;
-      map.cell[std::size_t(s)] = e.cell;
-      map.grain[std::size_t(s)] = gi;
-      map.arm[std::size_t(s)] = r;
-      map.velocity[std::size_t(s)] = rigid_velocity(units, g, r);
-      ++s;
-    }
-    map.slot_end[std::size_t(gi)] = s;
+  for (std::size_t s = 0; s < slots; ++s) {
+    const GrainMap::Claim& c = map.claims[std::size_t(map.sorted[s])];
+    const GrainState& g = grains[std::size_t(c.grain)];
+    const Vec3 r{c.centre.x - g.position.x, c.centre.y - g.position.y, c.centre.z - g.position.z};
+    map.slot_of_cell[c.cell] = std::int32_t(s);
+    map.cell[s] = c.cell;
+    map.grain[s] = c.grain;
+    map.arm[s] = r;
+    map.velocity[s] = rigid_velocity(units, g, r);
   }
+  // Slots per grain (counting sort: increasing slot, i.e. cell index, within a grain).
+  map.first.assign(n + 1, 0);
+  for (std::int32_t gi : map.grain) ++map.first[std::size_t(gi) + 1];
+  for (std::size_t i = 0; i < n; ++i) map.first[i + 1] += map.first[i];
+  map.slots.resize(slots);
+  map.row_start.assign(map.first.begin(), map.first.end() - 1);  // reused: fill positions
+  for (std::size_t s = 0; s < slots; ++s)
+    map.slots[std::size_t(map.row_start[std::size_t(map.grain[s])]++)] = std::int32_t(s);
 }
 
 }  // namespace

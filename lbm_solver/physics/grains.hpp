@@ -32,17 +32,19 @@ struct GrainLoad {
 };
 
 // Cells covered by grains: per cell a slot (or -1); per slot its grain, lever arm and velocity.
-// Canonical layout: the slots of grain i are slot_begin[i] .. slot_end[i] - 1, its cells in
-// increasing cell index; the grains follow each other in the order of the cells holding their
-// centres (ties: list order). The per-grain force and torque sums run in slot order, so a map
-// updated incrementally (remap_grains) and a fresh one give the same bits.
+// Canonical layout: the slots in increasing cell index (the order in which the sweep meets
+// them). The per-grain force and torque sums run over a grain's slots in order, i.e. its cells
+// in increasing index, so a map updated incrementally (remap_grains) and a fresh one give the same
+// bits.
 struct GrainMap {
-  std::vector<std::int32_t> slot_of_cell;          // size cells
-  std::vector<std::size_t> cell;                   // per slot
-  std::vector<std::int32_t> grain;                 // per slot: index into the grain list
-  std::vector<Vec3> arm;                           // per slot: cell centre - grain centre [m]
-  std::vector<Vec3> velocity;                      // per slot: rigid-body velocity, lattice units
-  std::vector<std::int32_t> slot_begin, slot_end;  // per grain
+  std::vector<std::int32_t> slot_of_cell;  // size cells
+  std::vector<std::size_t> cell;           // per slot
+  std::vector<std::int32_t> grain;         // per slot: index into the grain list
+  std::vector<Vec3> arm;                   // per slot: cell centre - grain centre [m]
+  std::vector<Vec3> velocity;              // per slot: rigid-body velocity, lattice units
+  // The slots of grain i, increasing: slots[first[i]] .. slots[first[i + 1] - 1] (size grains + 1
+  // and size of cell): per-grain sums in a fixed order, in parallel over the grains.
+  std::vector<std::int32_t> first, slots;
   // Incremental state. Per grain: its non-wall cells inside or near its surface (increasing
   // index, with their centres; `shell`: within 0.3 dx of the surface when listed, so tested
   // again at every update; `inside`: the centre is inside the grain), and the radius and
@@ -52,9 +54,10 @@ struct GrainMap {
     std::size_t cell;
     Vec3 centre;
     bool shell, inside;
-    std::int32_t claim;  // index into claims (inside cells, during an update)
   };
   struct Claim {
+    std::size_t cell;
+    Vec3 centre;
     std::int32_t grain;
     double best;
   };
@@ -62,6 +65,7 @@ struct GrainMap {
   std::vector<Vec3> ref_position;
   std::vector<double> ref_radius;
   std::vector<Claim> claims;
+  std::vector<std::int32_t> row_start, sorted;              // scratch of the layout
   std::vector<std::pair<std::size_t, std::int32_t>> order;  // (centre cell, grain) sorted
   std::vector<std::pair<std::int64_t, std::int32_t>> ids;   // scratch of the checks
 };

@@ -165,16 +165,16 @@ void Solver::step() {
   state_.clamp_high += in.clamp_high;
   if (features_.free_surface) convert_cells(state_, other_, rho_, model_, conversion_);
   if (features_.grains) {
-    // Per grain over its slots, which are in increasing cell index (GrainMap's canonical
-    // layout): the same sums, in the same order, whatever the number of threads and however
-    // the map was built. Summed in lattice units and converted once per grain (linear).
+    // Per grain over its slots in order (GrainMap::slots: increasing cell index, the canonical
+    // layout): the same sums, in the same order, whatever the number of threads and however the
+    // map was built. Summed in lattice units and converted once per grain (linear).
     const std::int64_t ng = std::int64_t(grains_.size());
 #pragma omp parallel for schedule(static) if (map_.cell.size() >= kParallelSlots)
     for (std::int64_t i = 0; i < ng; ++i) {
       Vec3 ps{}, ts{};
-      for (std::int32_t k = map_.slot_begin[i]; k < map_.slot_end[i]; ++k) {
-        const Vec3 p = slot_force_[k];
-        const Vec3 r = map_.arm[k];
+      for (std::int32_t j = map_.first[i]; j < map_.first[i + 1]; ++j) {
+        const std::size_t k = std::size_t(map_.slots[j]);
+        const Vec3 p = slot_force_[k], r = map_.arm[k];
         ps = {ps.x + p.x, ps.y + p.y, ps.z + p.z};
         ts = {ts.x + r.y * p.z - r.z * p.y, ts.y + r.z * p.x - r.x * p.z,
               ts.z + r.x * p.y - r.y * p.x};

@@ -1,7 +1,7 @@
 // The grain map updated incrementally (remap_grains, used by Solver::set_grains for moving
 // grains) against a fresh map_grains and against the definition cell by cell: a non-wall cell
 // whose centre lies inside grains belongs to the nearest centre, ties to the earlier grain; the
-// slots of a grain are contiguous, in increasing cell index.
+// slots are in increasing cell index.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,8 +60,8 @@ std::vector<int> owners_by_definition(const Grid& g, const std::vector<Cell>& fl
 // most grains drift by up to 0.02 dx (the map is kept for them), some move by up to 0.6 dx,
 // jump anywhere (also far outside the grid and back), change radius, or sit exactly on another
 // grain (every shared cell is a tie). After every round the incremental map must equal a
-// fresh one in every array, bit for bit (so the per-grain sums, which run over slot_begin[i] ..
-// slot_end[i] in that order, are the same bits), and the owners must match the definition.
+// fresh one in every array, bit for bit (so the per-grain sums, which run over the slots in
+// order, are the same bits), and the owners must match the definition.
 TEST(lbm_GrainMap, IncrementalMapEqualsAFreshMapOverRandomMoves) {
   Grid g;
   g.nx = 20;
@@ -126,8 +126,6 @@ TEST(lbm_GrainMap, IncrementalMapEqualsAFreshMapOverRandomMoves) {
     ASSERT_EQ(inc.slot_of_cell, fresh.slot_of_cell) << "round " << round;
     ASSERT_EQ(inc.cell, fresh.cell) << "round " << round;
     ASSERT_EQ(inc.grain, fresh.grain) << "round " << round;
-    ASSERT_EQ(inc.slot_begin, fresh.slot_begin) << "round " << round;
-    ASSERT_EQ(inc.slot_end, fresh.slot_end) << "round " << round;
     ASSERT_TRUE(same3(inc.arm, fresh.arm)) << "round " << round;
     ASSERT_TRUE(same3(inc.velocity, fresh.velocity)) << "round " << round;
     const std::vector<int> own = owners_by_definition(g, flag, grains);
@@ -135,13 +133,8 @@ TEST(lbm_GrainMap, IncrementalMapEqualsAFreshMapOverRandomMoves) {
       const int s = fresh.slot_of_cell[c];
       ASSERT_EQ(s < 0 ? -1 : fresh.grain[std::size_t(s)], own[c]) << "cell " << c;
     }
-    for (std::size_t i = 0; i < grains.size(); ++i)  // canonical layout
-      for (std::int32_t k = fresh.slot_begin[i]; k < fresh.slot_end[i]; ++k) {
-        ASSERT_EQ(fresh.grain[std::size_t(k)], std::int32_t(i));
-        if (k > fresh.slot_begin[i]) {
-          ASSERT_LT(fresh.cell[std::size_t(k) - 1], fresh.cell[std::size_t(k)]);
-        }
-      }
+    for (std::size_t k = 1; k < fresh.cell.size(); ++k)  // canonical layout
+      ASSERT_LT(fresh.cell[k - 1], fresh.cell[k]);
   }
   // Both paths were taken many times.
   EXPECT_GT(kept, 3000);
