@@ -13,51 +13,11 @@
 //       the IBM force density of every grain lane.
 
 #include <cstdint>
-#include <cstring>
 
 #include "lbm_solver/physics/collide_block.hpp"
 #include "lbm_solver/physics/simd.hpp"
 
 namespace dfb::lbm::simd {
-
-typedef std::int32_t VI __attribute__((vector_size(kLanes * sizeof(std::int32_t))));
-
-// Grain forcing of the lanes with on = 1 (docs/lbm.md section 6): p = rho (u_g - u_f) relaxes
-// the fluid to the grain; the velocity is shifted by p / (2 rho), the lane relaxes at the grain
-// rate; zero p on the other lanes. st = {u0, u1, u2, F0, F1, F2, omega+, omega-}, updated.
-template <bool kTrt>
-inline DFB_LBM_INLINE void grain_lanes(const BlockParams& p, const BlockGrains& gr, const V& on,
-                                       const V& rho, const V& inv, V* st) {
-  const double gm = kTrt ? 1.0 / (0.5 + p.magic / (1.0 / p.grain_omega - 0.5)) : p.grain_omega;
-  // Gathered into plain arrays and loaded once: writing lanes of a vector one by one goes
-  // through the stack with a stalled reload per lane.
-  alignas(64) double ga[3][kLanes] = {};
-  for (int l = 0; l < kLanes; ++l) {
-    if (gr.slot[l] < 0) continue;
-    const Vec3 ug = gr.velocity[gr.slot[l]];
-    ga[0][l] = ug.x;
-    ga[1][l] = ug.y;
-    ga[2][l] = ug.z;
-  }
-  const V gx = load(ga[0]), gy = load(ga[1]), gz = load(ga[2]);
-  st[6] = on > 0.0 ? V{} + p.grain_omega : st[6];
-  st[7] = on > 0.0 ? V{} + gm : st[7];
-  const V px = on * (rho * (gx - st[0])), py = on * (rho * (gy - st[1])),
-          pz = on * (rho * (gz - st[2]));
-  alignas(64) double pa[3][kLanes];
-  store(pa[0], px);
-  store(pa[1], py);
-  store(pa[2], pz);
-  for (int l = 0; l < kLanes; ++l)
-    if (gr.slot[l] >= 0) gr.force[gr.slot[l]] = Vec3{pa[0][l], pa[1][l], pa[2][l]};
-  st[3] += px;
-  st[4] += py;
-  st[5] += pz;
-  const V h = 0.5 * inv;
-  st[0] += px * h;
-  st[1] += py * h;
-  st[2] += pz * h;
-}
 
 template <bool kTrt, bool kRheo, bool kGrains>
 inline DFB_LBM_INLINE V bulk_lanes(V* f, const BlockParams& p, const BlockGrains& gr, int from,
@@ -69,27 +29,36 @@ inline DFB_LBM_INLINE V bulk_lanes(V* f, const BlockParams& p, const BlockGrains
   V u0 = jx * inv + 0.5 * p.g[0], u1 = jy * inv + 0.5 * p.g[1], u2 = jz * inv + 0.5 * p.g[2];
   V F0 = rho * p.g[0], F1 = rho * p.g[1], F2 = rho * p.g[2];
   V wp = V{} + p.omega, wm = V{} + (kTrt ? p.omega_m : p.omega);
-  // 1.0 on the grain lanes, 0.0 elsewhere: the per-lane choices below are vector selects.
-  V on = V{} + 0.0;
+  bool grain[kLanes] = {};
   if constexpr (kGrains) {
-    VI s;
-    std::memcpy(&s, gr.slot, sizeof s);
-    on = __builtin_convertvector(s >= 0, V) * -1.0;  // true is -1
-    std::int32_t all = -1;                           // sign bit set in all slots: no grain lane
-    for (int l = 0; l < kLanes; ++l) all &= s[l];
-    if (all >= 0) {
-      // Out of line: the blocks with grain lanes are a minority, and inlined the gather and
-      // scatter cost the whole kernel registers.
-      V st[8] = {u0, u1, u2, F0, F1, F2, wp, wm};
-      grain_lanes<kTrt>(p, gr, on, rho, inv, st);
-      u0 = st[0];
-      u1 = st[1];
-      u2 = st[2];
-      F0 = st[3];
-      F1 = st[4];
-      F2 = st[5];
-      wp = st[6];
-      wm = st[7];
+    bool any = false;
+    for (int l = 0; l < kLanes; ++l) any |= (grain[l] = gr.slot[l] >= 0);
+    if (any) {
+      // p = rho (u_g - u_f) relaxes the fluid to the grain (docs/lbm.md section 6); the
+      // velocity is shifted by p / (2 rho), the lane relaxes at the grain rate. Vectorized with
+      // zero p on the other lanes.
+      const double gm = kTrt ? 1.0 / (0.5 + p.magic / (1.0 / p.grain_omega - 0.5)) : p.grain_omega;
+      V gx = V{} + 0.0, gy = gx, gz = gx, on = gx;
+      for (int l = 0; l < kLanes; ++l) {
+        if (!grain[l]) continue;
+        const Vec3 ug = gr.velocity[gr.slot[l]];
+        gx[l] = ug.x;
+        gy[l] = ug.y;
+        gz[l] = ug.z;
+        on[l] = 1.0;
+        wp[l] = p.grain_omega;
+        wm[l] = gm;
+      }
+      const V px = on * (rho * (gx - u0)), py = on * (rho * (gy - u1)), pz = on * (rho * (gz - u2));
+      for (int l = 0; l < kLanes; ++l)
+        if (grain[l]) gr.force[gr.slot[l]] = Vec3{px[l], py[l], pz[l]};
+      F0 += px;
+      F1 += py;
+      F2 += pz;
+      const V h = 0.5 * inv;
+      u0 += px * h;
+      u1 += py * h;
+      u2 += pz * h;
     }
   }
   const V us = 1.5 * (u0 * u0 + u1 * u1 + u2 * u2);
@@ -129,14 +98,16 @@ inline DFB_LBM_INLINE V bulk_lanes(V* f, const BlockParams& p, const BlockGrains
         qm <= tau_cap * gamma_c ? qm * (1.0 / tau_cap) : (qm - ys * (1.0 / kCs2)) * (1.0 / tau_pl);
     V tau = gamma > 0.0 ? qm / gamma : V{} + tau_cap;
     for (int l = from; l < to; ++l) {  // grain lanes keep grain_tau and are not counted
-      low += on[l] == 0.0 && tau[l] < p.tau_min;
-      high += on[l] == 0.0 && tau[l] > p.tau_max;
+      low += !grain[l] && tau[l] < p.tau_min;
+      high += !grain[l] && tau[l] > p.tau_max;
     }
     tau = tau < p.tau_min ? V{} + p.tau_min : (tau > p.tau_max ? V{} + p.tau_max : tau);
     // omega- = 1 / (1/2 + Lambda / (tau - 1/2)) with one division.
     const V rp = 1.0 / tau, rm = (tau - 0.5) / (0.5 * (tau - 0.5) + p.magic);
-    wp = on > 0.0 ? wp : rp;
-    if constexpr (kTrt) wm = on > 0.0 ? wm : rm;
+    for (int l = 0; l < kLanes; ++l) {
+      wp[l] = grain[l] ? wp[l] : rp[l];
+      if constexpr (kTrt) wm[l] = grain[l] ? wm[l] : rm[l];
+    }
     if constexpr (!kTrt) wm = wp;
   }
   // Collision with F general (see simd::collide_lanes for the algebra):
