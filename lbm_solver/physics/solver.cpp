@@ -96,11 +96,9 @@ void Solver::set_grains(std::span<const GrainState> grains) {
                                               return a.id == b.id && eq(a.velocity, b.velocity) &&
                                                      eq(a.angular_velocity, b.angular_velocity);
                                             });
-  if (identical) {
-    // nothing to do for the map
-  } else if (same) {
+  if (same && !identical) {
     update_grain_velocities(units_, grains, map_);  // validates first, may throw
-  } else {
+  } else if (!same) {
     // Validates first, may throw. A valid map is updated where grains moved (same bits as a
     // fresh one); after restore() (wall flags may differ) all grains are mapped again.
     const bool incremental = map_valid_;
