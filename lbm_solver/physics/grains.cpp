@@ -50,52 +50,6 @@ Vec3 rigid_velocity(const Units& units, const GrainState& g, const Vec3& r) {
           units.velocity_to_lattice(v.z)};
 }
 
-// Cells within kShell dx of a grain's surface (measured from the radius and position of its
-// last scan) are tested again at every update; the others cannot have crossed the surface while
-// the grain has moved and grown by less than kKeep dx in all since (half the shell: the factor
-// keeps far clear of round-off in the distance tests). Thinner shells test fewer cells per
-// update but scan again more often.
-constexpr double kShell = 0.3, kKeep = 0.5 * kShell;
-
-// Lists the non-wall cells of grain gi (increasing index) that lie inside it or within kShell dx
-// of its surface.
-void scan_grain(const Grid& grid, const std::vector<Cell>& flag, const GrainState& g, GrainMap& map,
-                std::size_t gi) {
-  const double dx = grid.dx, w = kShell * dx, reach = g.radius + w;
-  // Cell range of the bounding box of the sphere widened by the shell, clamped in floating
-  // point before the cast (a grain far outside the grid must not overflow an int). The centres
-  // outside the box lie farther than `reach` from the grain centre along an axis.
-  auto lo = [&](double c, double o, int n) {
-    return int(std::clamp(std::floor((c - reach - o) / dx - 0.5), 0.0, double(n)));
-  };
-  auto hi = [&](double c, double o, int n) {
-    return int(std::clamp(std::ceil((c + reach - o) / dx - 0.5), -1.0, double(n - 1)));
-  };
-  const int x0 = lo(g.position.x, grid.origin.x, grid.nx);
-  const int x1 = hi(g.position.x, grid.origin.x, grid.nx);
-  const int y0 = lo(g.position.y, grid.origin.y, grid.ny);
-  const int y1 = hi(g.position.y, grid.origin.y, grid.ny);
-  const int z0 = lo(g.position.z, grid.origin.z, grid.nz);
-  const int z1 = hi(g.position.z, grid.origin.z, grid.nz);
-  const double r2 = g.radius * g.radius, out2 = reach * reach;
-  const double in = std::max(0.0, g.radius - w), in2 = in * in;
-  std::vector<GrainMap::Entry>& out = map.entries[gi];
-  out.clear();
-  for (int z = z0; z <= z1; ++z)
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const Vec3 c = grid.centre(x, y, z);
-        const Vec3 r{c.x - g.position.x, c.y - g.position.y, c.z - g.position.z};
-        const double d2 = r.x * r.x + r.y * r.y + r.z * r.z;
-        if (d2 > out2) continue;
-        const std::size_t idx = grid.index(x, y, z);
-        if (flag[idx] == Cell::kWall || flag[idx] == Cell::kOutflow) continue;
-        out.push_back({idx, c, d2 >= in2, d2 <= r2});
-      }
-  map.ref_position[gi] = g.position;
-  map.ref_radius[gi] = g.radius;
-}
-
 // The grains in the order of the cells holding their centres (clamped into the grid), ties by
 // list index: neighbouring grains touch the same rows of the per-cell arrays, which then stay
 // in cache (in list order the grains jump through the grid: a cache miss per row).
@@ -115,58 +69,61 @@ void sort_grains(const Grid& grid, std::span<const GrainState> grains, GrainMap&
   std::sort(map.order.begin(), map.order.end());
 }
 
-// fresh: all grains scanned again; else those that moved or grew by kKeep dx or more, and the
-// shell cells of the others tested again.
-void update_map(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
-                std::span<const GrainState> grains, GrainMap& map, bool fresh) {
+}  // namespace
+
+void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
+                std::span<const GrainState> grains, GrainMap& map) {
   check_all(grains, map.ids);  // all checks before `map` changes
   const std::size_t cells = grid.cells(), n = grains.size();
   if (map.slot_of_cell.size() != cells) {
     map.slot_of_cell.assign(cells, -1);
-    fresh = true;
   } else {
     for (std::size_t c : map.cell) map.slot_of_cell[c] = -1;
   }
-  if (map.entries.size() != n) fresh = true;
-  map.entries.resize(n);
-  map.ref_position.resize(n);
-  map.ref_radius.resize(n);
   map.claims.clear();
   sort_grains(grid, grains, map);
-  // Per grain: its cells, then its claims. A cell goes to the smallest (distance^2, list
-  // index), whatever the visiting order.
+  // Per grain, the cells of its bounding box whose centre lies inside it claim it: a cell goes
+  // to the smallest (distance^2, list index), whatever the visiting order.
+  const double dx = grid.dx;
   for (const auto& [key, gi32] : map.order) {
-    const std::size_t gi = std::size_t(gi32);
-    const GrainState& g = grains[gi];
+    const GrainState& g = grains[std::size_t(gi32)];
     const Vec3& p = g.position;
-    bool keep = !fresh;
-    if (keep) {
-      const Vec3& q = map.ref_position[gi];
-      const double dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
-      const double moved =
-          std::sqrt(dx * dx + dy * dy + dz * dz) + std::abs(g.radius - map.ref_radius[gi]);
-      keep = moved < kKeep * grid.dx;
-    }
-    if (!keep) scan_grain(grid, flag, g, map, gi);
+    // Cell range of the bounding box, clamped in floating point before the cast (a grain far
+    // outside the grid must not overflow an int).
+    auto lo = [&](double c, double o, int cells_n) {
+      return int(std::clamp(std::floor((c - g.radius - o) / dx - 0.5), 0.0, double(cells_n)));
+    };
+    auto hi = [&](double c, double o, int cells_n) {
+      return int(std::clamp(std::ceil((c + g.radius - o) / dx - 0.5), -1.0, double(cells_n - 1)));
+    };
+    const int x0 = lo(p.x, grid.origin.x, grid.nx), x1 = hi(p.x, grid.origin.x, grid.nx);
+    const int y0 = lo(p.y, grid.origin.y, grid.ny), y1 = hi(p.y, grid.origin.y, grid.ny);
+    const int z0 = lo(p.z, grid.origin.z, grid.nz), z1 = hi(p.z, grid.origin.z, grid.nz);
     const double r2 = g.radius * g.radius;
-    for (GrainMap::Entry& e : map.entries[gi]) {
-      const Vec3 r{e.centre.x - p.x, e.centre.y - p.y, e.centre.z - p.z};
-      const double d2 = r.x * r.x + r.y * r.y + r.z * r.z;
-      e.inside = !e.shell || d2 <= r2;  // the same test as the scan; deep cells stay inside
-      if (!e.inside) continue;
-      // slot_of_cell holds the index of the cell's claim until the slots are laid out.
-      std::int32_t& k = map.slot_of_cell[e.cell];
-      if (k < 0) {
-        k = std::int32_t(map.claims.size());
-        map.claims.push_back({e.cell, e.centre, gi32, d2});
-      } else {
-        GrainMap::Claim& c = map.claims[std::size_t(k)];
-        if (d2 < c.best || (d2 == c.best && gi32 < c.grain)) {
-          c.grain = gi32;
-          c.best = d2;
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          // The distance first: most cells of the bounding box are outside the sphere, and the
+          // flag and slot loads are the expensive part.
+          const Vec3 c = grid.centre(x, y, z);
+          const Vec3 r{c.x - p.x, c.y - p.y, c.z - p.z};
+          const double d2 = r.x * r.x + r.y * r.y + r.z * r.z;
+          if (d2 > r2) continue;
+          const std::size_t idx = grid.index(x, y, z);
+          if (flag[idx] == Cell::kWall || flag[idx] == Cell::kOutflow) continue;
+          // slot_of_cell holds the index of the cell's claim until the slots are laid out.
+          std::int32_t& k = map.slot_of_cell[idx];
+          if (k < 0) {
+            k = std::int32_t(map.claims.size());
+            map.claims.push_back({idx, c, gi32, d2});
+          } else {
+            GrainMap::Claim& cl = map.claims[std::size_t(k)];
+            if (d2 < cl.best || (d2 == cl.best && gi32 < cl.grain)) {
+              cl.grain = gi32;
+              cl.best = d2;
+            }
+          }
         }
-      }
-    }
   }
   // The slots in the canonical layout, one per claimed cell in increasing cell index: counting
   // sort by row, then by x within the row (a few cells per row and grain).
@@ -214,18 +171,6 @@ void update_map(const Grid& grid, const std::vector<Cell>& flag, const Units& un
   map.row_start.assign(map.first.begin(), map.first.end() - 1);  // reused: fill positions
   for (std::size_t s = 0; s < slots; ++s)
     map.slots[std::size_t(map.row_start[std::size_t(map.grain[s])]++)] = std::int32_t(s);
-}
-
-}  // namespace
-
-void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
-                std::span<const GrainState> grains, GrainMap& map) {
-  update_map(grid, flag, units, grains, map, true);
-}
-
-void remap_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
-                  std::span<const GrainState> grains, GrainMap& map) {
-  update_map(grid, flag, units, grains, map, false);
 }
 
 void update_grain_velocities(const Units& units, std::span<const GrainState> grains,

@@ -34,8 +34,7 @@ struct GrainLoad {
 // Cells covered by grains: per cell a slot (or -1); per slot its grain, lever arm and velocity.
 // Canonical layout: the slots in increasing cell index (the order in which the sweep meets
 // them). The per-grain force and torque sums run over a grain's slots in order, i.e. its cells
-// in increasing index, so a map updated incrementally (remap_grains) and a fresh one give the same
-// bits.
+// in increasing index: the same bits however the grains are listed or visited.
 struct GrainMap {
   std::vector<std::int32_t> slot_of_cell;  // size cells
   std::vector<std::size_t> cell;           // per slot
@@ -45,29 +44,19 @@ struct GrainMap {
   // The slots of grain i, increasing: slots[first[i]] .. slots[first[i + 1] - 1] (size grains + 1
   // and size of cell): per-grain sums in a fixed order, in parallel over the grains.
   std::vector<std::int32_t> first, slots;
-  // Incremental state. Per grain: its non-wall cells inside or near its surface (increasing
-  // index, with their centres; `shell`: within 0.3 dx of the surface when listed, so tested
-  // again at every update; `inside`: the centre is inside the grain), and the radius and
-  // position they were listed for (listed again once the grain has moved and grown by 0.15 dx).
-  // Per cell inside grains, during an update: the owner search's best (distance^2, grain).
-  struct Entry {
-    std::size_t cell;
-    Vec3 centre;
-    bool shell, inside;
-  };
+  // Scratch of map_grains, kept so that a call allocates nothing once the sizes are reached:
+  // per claimed cell the owner search's best (distance^2, grain); the layout's counting sort;
+  // the grains by centre cell; the id checks.
   struct Claim {
     std::size_t cell;
     Vec3 centre;
     std::int32_t grain;
     double best;
   };
-  std::vector<std::vector<Entry>> entries;
-  std::vector<Vec3> ref_position;
-  std::vector<double> ref_radius;
   std::vector<Claim> claims;
-  std::vector<std::int32_t> row_start, sorted;              // scratch of the layout
-  std::vector<std::pair<std::size_t, std::int32_t>> order;  // (centre cell, grain) sorted
-  std::vector<std::pair<std::int64_t, std::int32_t>> ids;   // scratch of the checks
+  std::vector<std::int32_t> row_start, sorted;
+  std::vector<std::pair<std::size_t, std::int32_t>> order;
+  std::vector<std::pair<std::int64_t, std::int32_t>> ids;
 };
 
 // Validates every grain (finite values, radius > 0, unique ids) and voxelizes: a cell belongs to
@@ -77,14 +66,6 @@ struct GrainMap {
 // grid's size, the rest proportional to the covered cells).
 void map_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
                 std::span<const GrainState> grains, GrainMap& map);
-
-// The map map_grains would build, bit for bit, updated from `map` as built by map_grains or
-// remap_grains for the same grid and wall flags: the grains that moved or grew by 0.15 dx or
-// more since they were last voxelized are voxelized again, for the others only the cells near
-// their surface are tested; arms, owners of cells in several grains and velocities are
-// recomputed for all. A different number of grains maps all of them again.
-void remap_grains(const Grid& grid, const std::vector<Cell>& flag, const Units& units,
-                  std::span<const GrainState> grains, GrainMap& map);
 
 // Validates `grains` as map_grains does and recomputes only the slot velocities: for grains with
 // the radii and positions, in the same order, of the call that built `map` (same grid and wall

@@ -99,14 +99,8 @@ void Solver::set_grains(std::span<const GrainState> grains) {
   if (same && !identical) {
     update_grain_velocities(units_, grains, map_);  // validates first, may throw
   } else if (!same) {
-    // Validates first, may throw. A valid map is updated where grains moved (same bits as a
-    // fresh one); after restore() (wall flags may differ) all grains are mapped again.
-    const bool incremental = map_valid_;
     map_valid_ = false;
-    if (incremental)
-      remap_grains(state_.grid, state_.flag, units_, grains, map_);
-    else
-      map_grains(state_.grid, state_.flag, units_, grains, map_);
+    map_grains(state_.grid, state_.flag, units_, grains, map_);  // validates first, may throw
     map_valid_ = true;
   }
   grains_.assign(grains.begin(), grains.end());

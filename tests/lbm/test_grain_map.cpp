@@ -1,7 +1,7 @@
-// The grain map updated incrementally (remap_grains, used by Solver::set_grains for moving
-// grains) against a fresh map_grains and against the definition cell by cell: a non-wall cell
-// whose centre lies inside grains belongs to the nearest centre, ties to the earlier grain; the
-// slots are in increasing cell index.
+// The grain map (map_grains, rebuilt by Solver::set_grains for moving grains in a reused
+// GrainMap) against a fresh one and against the definition cell by cell: a non-wall cell whose
+// centre lies inside grains belongs to the nearest centre, ties to the earlier grain; the slots
+// are in increasing cell index.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,12 +57,13 @@ std::vector<int> owners_by_definition(const Grid& g, const std::vector<Cell>& fl
 }  // namespace
 
 // 300 rounds of random moves of 40 overlapping grains on a grid with wall and outflow cells:
-// most grains drift by up to 0.02 dx (the map is kept for them), some move by up to 0.6 dx,
-// jump anywhere (also far outside the grid and back), change radius, or sit exactly on another
-// grain (every shared cell is a tie). After every round the incremental map must equal a
-// fresh one in every array, bit for bit (so the per-grain sums, which run over the slots in
-// order, are the same bits), and the owners must match the definition.
-TEST(lbm_GrainMap, IncrementalMapEqualsAFreshMapOverRandomMoves) {
+// most grains drift by up to 0.02 dx, some move by up to 0.6 dx, jump anywhere (also far
+// outside the grid and back), change radius, or sit exactly on another grain (every shared cell
+// is a tie). After every round the map rebuilt in the reused GrainMap must equal a fresh one in
+// every array, bit for bit (so the per-grain sums, which run over the slots in order, are the
+// same bits: the reused scratch leaves nothing behind), and the owners must match the
+// definition.
+TEST(lbm_GrainMap, ReusedMapEqualsAFreshMapAndTheDefinitionOverRandomMoves) {
   Grid g;
   g.nx = 20;
   g.ny = 18;
@@ -91,7 +92,7 @@ TEST(lbm_GrainMap, IncrementalMapEqualsAFreshMapOverRandomMoves) {
     grains[i] = {std::int64_t(i), g.dx * (0.5 + 2.5 * rnd()), anywhere(), {}, {}};
   GrainMap inc;
   map_grains(g, flag, units, grains, inc);
-  long kept = 0, rescanned = 0, ties = 0;
+  long ties = 0, covered = 0;
   for (int round = 0; round < 300; ++round) {
     for (std::size_t i = 0; i < grains.size(); ++i) {
       GrainState& s = grains[i];
@@ -114,13 +115,8 @@ TEST(lbm_GrainMap, IncrementalMapEqualsAFreshMapOverRandomMoves) {
       s.velocity = {rnd() - 0.5, rnd() - 0.5, rnd() - 0.5};
       s.angular_velocity = {rnd() - 0.5, rnd() - 0.5, rnd() - 0.5};
     }
-    remap_grains(g, flag, units, grains, inc);
-    for (std::size_t i = 0; i < grains.size(); ++i) {
-      const Vec3& p = grains[i].position;
-      const Vec3& q = inc.ref_position[i];
-      const bool same = p.x == q.x && p.y == q.y && p.z == q.z;
-      (same ? rescanned : kept) += 1;  // kept: the cells were found at an earlier position
-    }
+    map_grains(g, flag, units, grains, inc);
+    covered += long(inc.cell.size());
     GrainMap fresh;
     map_grains(g, flag, units, grains, fresh);
     ASSERT_EQ(inc.slot_of_cell, fresh.slot_of_cell) << "round " << round;
@@ -136,8 +132,7 @@ TEST(lbm_GrainMap, IncrementalMapEqualsAFreshMapOverRandomMoves) {
     for (std::size_t k = 1; k < fresh.cell.size(); ++k)  // canonical layout
       ASSERT_LT(fresh.cell[k - 1], fresh.cell[k]);
   }
-  // Both paths were taken many times.
-  EXPECT_GT(kept, 3000);
-  EXPECT_GT(rescanned, 1000);
+  // Ties happened many times, and the grains covered cells (~a thousand per round).
   EXPECT_GT(ties, 50);
+  EXPECT_GT(covered, 300L * 100);
 }
