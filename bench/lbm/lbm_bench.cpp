@@ -6,8 +6,12 @@
 // time of all threads, i.e. the rate of one core (on a shared machine the wall clock also counts
 // the time spent waiting for a core).
 // Case (a) runs the AA pattern (one array, two steps in place per pair, docs/lbm.md section 8).
-// Usage: lbm_bench [--quick] [--case a|b|c|d] [--threads N] [--box N]
-// (--box N: the box of (a) is N x N x N/2, e.g. 24 to measure the kernel in cache.)
+// (b)-(d) run interleaved, ten steps of each in turn, so their ratios are taken over the same
+// minutes of a host whose speed drifts (on this VM by up to 1.5x within an hour); only the
+// solver's coupling and step are timed.
+// Usage: lbm_bench [--quick] [--case a|b|c|d] [--threads N] [--box N] [--dam-steps N]
+// (--box N: the box of (a) is N x N x N/2, e.g. 24 to measure the kernel in cache; --dam-steps N:
+// timed steps of (b)-(d), default 60, more for a profile.)
 #include <omp.h>
 
 #include <algorithm>
@@ -16,6 +20,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <memory>
 #include <vector>
 
 #include "lbm_solver/physics/geometry.hpp"
@@ -90,59 +95,84 @@ Result run_box(int n, int steps) {
   return {work / seconds_since(t0), 1.0, work / (cpu_seconds() - c0)};
 }
 
-// grains > 0: that many grains (radius 1-2.5 cells) re-set every step (one coupling window per
-// step); moving: they drift by up to 0.01 cells per step along each axis, so the cells they cover
-// are mapped again every step (at rest the solver keeps the map and updates the velocities only).
-Result run_dam(int steps, int grains, bool moving) {
-  Grid g;
-  g.nx = 160;
-  g.ny = 40;
-  g.nz = 64;
-  const ModelSpec spec = lattice_model(0.55, {0, 0, -1e-4}, true);
-  State s(g);
-  fill_region(s, box_region({0, 0, 0}, {60, 40, 48}));
-  finalize_fluid(s, make_lattice_model(spec), true);
-  Solver solver(std::move(s), spec);
-  std::vector<GrainState> gs;
-  unsigned long long lcg = 12345;
-  auto rnd = [&] {
-    lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
-    return double(lcg >> 11) / double(1ULL << 53);
-  };
-  for (int i = 0; i < grains; ++i)
-    gs.push_back({i, 1.0 + 1.5 * rnd(), {3 + 54 * rnd(), 3 + 34 * rnd(), 3 + 42 * rnd()}, {}, {}});
-  std::vector<Vec3> drift(gs.size());
-  for (Vec3& d : drift) d = {0.02 * (rnd() - 0.5), 0.02 * (rnd() - 0.5), 0.02 * (rnd() - 0.5)};
-  solver.advance(20);  // let the column start moving
-  // The first map allocates the per-cell grain arrays (~30 ms, mostly page faults): setup, like
-  // the solver's construction, kept out of the timed steps (it was ~8 % of the 60 steps of (c)).
-  if (grains > 0) solver.set_grains(gs);
-  long long active = 0;
-  const auto t0 = Clock::now();
-  const double c0 = cpu_seconds();
-  for (int k = 0; k < steps; ++k) {
-    if (moving) {
-      for (std::size_t i = 0; i < gs.size(); ++i) {
-        gs[i].velocity = drift[i];  // lattice units: dx = dt = 1
-        gs[i].position = {gs[i].position.x + drift[i].x, gs[i].position.y + drift[i].y,
-                          gs[i].position.z + drift[i].z};
-      }
-    }
-    if (grains > 0) solver.set_grains(gs);  // one coupling window per step
-    for (Cell c : solver.state().flag) active += c == Cell::kLiquid || c == Cell::kInterface;
-    solver.advance(1);
+// One dam-break case: grains > 0 immersed grains (radius 1-2.5 cells) re-set every step (one
+// coupling window per step); moving: they drift by up to 0.01 cells per step along each axis,
+// so the cells they cover are mapped again every step (at rest the solver keeps the map and
+// updates the velocities only).
+class DamCase {
+ public:
+  DamCase(int grains, bool moving) : moving_(moving), solver_(make_solver()) {
+    unsigned long long lcg = 12345;
+    auto rnd = [&] {
+      lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+      return double(lcg >> 11) / double(1ULL << 53);
+    };
+    for (int i = 0; i < grains; ++i)
+      gs_.push_back(
+          {i, 1.0 + 1.5 * rnd(), {3 + 54 * rnd(), 3 + 34 * rnd(), 3 + 42 * rnd()}, {}, {}});
+    drift_.resize(gs_.size());
+    for (Vec3& d : drift_) d = {0.02 * (rnd() - 0.5), 0.02 * (rnd() - 0.5), 0.02 * (rnd() - 0.5)};
+    solver_.advance(20);  // let the column start moving
+    // The first map allocates the per-cell grain arrays (~30 ms, mostly page faults): setup,
+    // like the solver's construction, kept out of the timed steps.
+    if (!gs_.empty()) solver_.set_grains(gs_);
   }
-  const double t = seconds_since(t0), c = cpu_seconds() - c0;
-  return {double(active) / t / 1e6, double(active) / steps / double(g.cells()),
-          double(active) / c / 1e6};
-}
+
+  // `steps` more timed steps. Only the coupling and the step are timed: counting the active
+  // cells scans the whole grid and is the bench's work, not the solver's.
+  void run(int steps) {
+    for (int k = 0; k < steps; ++k) {
+      for (Cell f : solver_.state().flag) active_ += f == Cell::kLiquid || f == Cell::kInterface;
+      const auto t0 = Clock::now();
+      const double c0 = cpu_seconds();
+      if (moving_) {
+        for (std::size_t i = 0; i < gs_.size(); ++i) {
+          gs_[i].velocity = drift_[i];  // lattice units: dx = dt = 1
+          gs_[i].position = {gs_[i].position.x + drift_[i].x, gs_[i].position.y + drift_[i].y,
+                             gs_[i].position.z + drift_[i].z};
+        }
+      }
+      if (!gs_.empty()) solver_.set_grains(gs_);  // one coupling window per step
+      solver_.advance(1);
+      seconds_ += seconds_since(t0);
+      cpu_ += cpu_seconds() - c0;
+      ++steps_;
+    }
+  }
+
+  Result result() const {
+    const Grid& g = solver_.state().grid;
+    return {double(active_) / seconds_ / 1e6, double(active_) / steps_ / double(g.cells()),
+            double(active_) / cpu_ / 1e6};
+  }
+
+ private:
+  static Solver make_solver() {
+    Grid g;
+    g.nx = 160;
+    g.ny = 40;
+    g.nz = 64;
+    const ModelSpec spec = lattice_model(0.55, {0, 0, -1e-4}, true);
+    State s(g);
+    fill_region(s, box_region({0, 0, 0}, {60, 40, 48}));
+    finalize_fluid(s, make_lattice_model(spec), true);
+    return Solver(std::move(s), spec);
+  }
+
+  bool moving_;
+  Solver solver_;
+  std::vector<GrainState> gs_;
+  std::vector<Vec3> drift_;
+  long long active_ = 0, steps_ = 0;
+  double seconds_ = 0, cpu_ = 0;
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   bool quick = false;
   char only = 0;
-  int box_arg = 0;
+  int box_arg = 0, dam_arg = 0;
   std::vector<int> thread_counts = {1, 2};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) quick = true;
@@ -150,8 +180,10 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
       thread_counts = {std::atoi(argv[++i])};
     if (std::strcmp(argv[i], "--box") == 0 && i + 1 < argc) box_arg = std::atoi(argv[++i]);
+    if (std::strcmp(argv[i], "--dam-steps") == 0 && i + 1 < argc) dam_arg = std::atoi(argv[++i]);
   }
-  const int box_n = box_arg > 0 ? box_arg : (quick ? 64 : 128), dam_steps = quick ? 5 : 60;
+  const int box_n = box_arg > 0 ? box_arg : (quick ? 64 : 128);
+  const int dam_steps = dam_arg > 0 ? dam_arg : (quick ? 5 : 60);
   // About 30 M cell updates (a), whatever the box size.
   const int box_steps = std::max(5, int((quick ? 6e6 : 3e7) / (box_n * box_n * (box_n / 2))));
   std::printf("# lbm_bench: D3Q19 double; (a) AA pattern on one array (in place), (b)-(d) pull\n");
@@ -175,24 +207,36 @@ int main(int argc, char** argv) {
           "  (a) plain BGK box %dx%dx%d      : %7.1f MLUPS (%.0f %% of roofline), %.1f per CPU s\n",
           box_n, box_n, box_n / 2, a.mlups, 100 * a.mlups / roof, a.mlups_cpu);
     }
-    double b_mlups = 0, b_cpu = 0;
-    if (!only || only == 'b') {
-      const Result b = run_dam(dam_steps, 0, false);
-      b_mlups = b.mlups;
-      b_cpu = b.mlups_cpu;
-      std::printf(
-          "  (b) FS Bingham dam break        : %7.1f MLUPS of active cells (%.0f %% active), "
-          "%.1f per CPU s\n",
-          b.mlups, 100 * b.active_fraction, b.mlups_cpu);
-    }
-    for (const char which : {'c', 'd'}) {
+    // (b)-(d) are interleaved, kChunk steps of each in turn, so that a change in the machine's
+    // speed (a shared host) affects them alike and the ratios (c)/(b), (d)/(b) are taken over
+    // the same minutes. Each case runs its own dam break from the same start.
+    std::vector<char> names;
+    std::vector<std::unique_ptr<DamCase>> cases;
+    for (const char which : {'b', 'c', 'd'}) {
       if (only && only != which) continue;
-      const Result c = run_dam(dam_steps, 1000, which == 'd');
-      std::printf("  (%c) dam break + 1000 %s: %7.1f MLUPS of active cells", which,
-                  which == 'c' ? "grains       " : "moving grains", c.mlups);
-      if (b_mlups > 0) std::printf(" (%.0f %% of b)", 100 * c.mlups / b_mlups);
-      std::printf(", %.1f per CPU s", c.mlups_cpu);
-      if (b_cpu > 0) std::printf(" (%.0f %% of b)", 100 * c.mlups_cpu / b_cpu);
+      names.push_back(which);
+      cases.push_back(std::make_unique<DamCase>(which == 'b' ? 0 : 1000, which == 'd'));
+    }
+    constexpr int kChunk = 10;
+    for (int done = 0; done < dam_steps; done += kChunk)
+      for (auto& dc : cases) dc->run(std::min(kChunk, dam_steps - done));
+    double b_mlups = 0, b_cpu = 0;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const Result r = cases[i]->result();
+      if (names[i] == 'b') {
+        b_mlups = r.mlups;
+        b_cpu = r.mlups_cpu;
+        std::printf(
+            "  (b) FS Bingham dam break        : %7.1f MLUPS of active cells (%.0f %% active), "
+            "%.1f per CPU s\n",
+            r.mlups, 100 * r.active_fraction, r.mlups_cpu);
+        continue;
+      }
+      std::printf("  (%c) dam break + 1000 %s: %7.1f MLUPS of active cells", names[i],
+                  names[i] == 'c' ? "grains       " : "moving grains", r.mlups);
+      if (b_mlups > 0) std::printf(" (%.0f %% of b)", 100 * r.mlups / b_mlups);
+      std::printf(", %.1f per CPU s", r.mlups_cpu);
+      if (b_cpu > 0) std::printf(" (%.0f %% of b)", 100 * r.mlups_cpu / b_cpu);
       std::printf("\n");
     }
   }
