@@ -95,13 +95,14 @@ Result run_box(int n, int steps) {
   return {work / seconds_since(t0), 1.0, work / (cpu_seconds() - c0)};
 }
 
-// One dam-break case: grains > 0 immersed grains (radius 1-2.5 cells) re-set every step (one
-// coupling window per step); moving: they drift by up to 0.01 cells per step along each axis,
-// so the cells they cover are mapped again every step (at rest the solver keeps the map and
-// updates the velocities only).
+// One dam-break case: 'b' without grains; 'c' with 1000 immersed grains (radius 1-2.5 cells)
+// re-set every step (one coupling window per step); 'd' the same grains drifting by up to 0.01
+// cells per step along each axis, so the cells they cover are mapped again every step (at rest
+// the solver keeps the map and updates the velocities only).
 class DamCase {
  public:
-  DamCase(int grains, bool moving) : moving_(moving), solver_(make_solver()) {
+  explicit DamCase(char which) : which_(which), moving_(which == 'd'), solver_(make_solver()) {
+    const int grains = which == 'b' ? 0 : 1000;
     unsigned long long lcg = 12345;
     auto rnd = [&] {
       lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -140,6 +141,7 @@ class DamCase {
     }
   }
 
+  char which() const { return which_; }
   Result result() const {
     const Grid& g = solver_.state().grid;
     return {double(active_) / seconds_ / 1e6, double(active_) / steps_ / double(g.cells()),
@@ -159,6 +161,7 @@ class DamCase {
     return Solver(std::move(s), spec);
   }
 
+  char which_;
   bool moving_;
   Solver solver_;
   std::vector<GrainState> gs_;
@@ -210,20 +213,17 @@ int main(int argc, char** argv) {
     // (b)-(d) are interleaved, kChunk steps of each in turn, so that a change in the machine's
     // speed (a shared host) affects them alike and the ratios (c)/(b), (d)/(b) are taken over
     // the same minutes. Each case runs its own dam break from the same start.
-    std::vector<char> names;
     std::vector<std::unique_ptr<DamCase>> cases;
-    for (const char which : {'b', 'c', 'd'}) {
-      if (only && only != which) continue;
-      names.push_back(which);
-      cases.push_back(std::make_unique<DamCase>(which == 'b' ? 0 : 1000, which == 'd'));
-    }
+    for (const char which : {'b', 'c', 'd'})
+      if (!only || only == which) cases.push_back(std::make_unique<DamCase>(which));
     constexpr int kChunk = 10;
     for (int done = 0; done < dam_steps; done += kChunk)
       for (auto& dc : cases) dc->run(std::min(kChunk, dam_steps - done));
     double b_mlups = 0, b_cpu = 0;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const Result r = cases[i]->result();
-      if (names[i] == 'b') {
+    for (const auto& dc : cases) {
+      const Result r = dc->result();
+      const char which = dc->which();
+      if (which == 'b') {
         b_mlups = r.mlups;
         b_cpu = r.mlups_cpu;
         std::printf(
@@ -232,8 +232,8 @@ int main(int argc, char** argv) {
             r.mlups, 100 * r.active_fraction, r.mlups_cpu);
         continue;
       }
-      std::printf("  (%c) dam break + 1000 %s: %7.1f MLUPS of active cells", names[i],
-                  names[i] == 'c' ? "grains       " : "moving grains", r.mlups);
+      std::printf("  (%c) dam break + 1000 %s: %7.1f MLUPS of active cells", which,
+                  which == 'c' ? "grains       " : "moving grains", r.mlups);
       if (b_mlups > 0) std::printf(" (%.0f %% of b)", 100 * r.mlups / b_mlups);
       std::printf(", %.1f per CPU s", r.mlups_cpu);
       if (b_cpu > 0) std::printf(" (%.0f %% of b)", 100 * r.mlups_cpu / b_cpu);
