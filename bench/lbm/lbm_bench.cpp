@@ -101,7 +101,7 @@ Result run_box(int n, int steps) {
 // the solver keeps the map and updates the velocities only).
 class DamCase {
  public:
-  explicit DamCase(char which) : which_(which), moving_(which == 'd'), solver_(make_solver()) {
+  explicit DamCase(char which) : which_(which), solver_(make_solver()) {
     const int grains = which == 'b' ? 0 : 1000;
     unsigned long long lcg = 12345;
     auto rnd = [&] {
@@ -126,7 +126,7 @@ class DamCase {
       for (Cell f : solver_.state().flag) active_ += f == Cell::kLiquid || f == Cell::kInterface;
       const auto t0 = Clock::now();
       const double c0 = cpu_seconds();
-      if (moving_) {
+      if (which_ == 'd') {  // moving grains
         for (std::size_t i = 0; i < gs_.size(); ++i) {
           gs_[i].velocity = drift_[i];  // lattice units: dx = dt = 1
           gs_[i].position = {gs_[i].position.x + drift_[i].x, gs_[i].position.y + drift_[i].y,
@@ -162,7 +162,6 @@ class DamCase {
   }
 
   char which_;
-  bool moving_;
   Solver solver_;
   std::vector<GrainState> gs_;
   std::vector<Vec3> drift_;
