@@ -1,6 +1,7 @@
 // Particle-steps per second and contacts per grain for the same settled dense packing of 1e3,
 // 1e4 and 1e5 frictional Hertz grains (paper law: Hertz + viscoelastic damping + viscous/Coulomb
-// tangential), Gear integrator, on 1 and 2 OpenMP threads.
+// tangential), Gear integrator, on 1 and 2 OpenMP threads (BM_DenseStep); and the cost growth
+// from 1e3 to 1e5 grains with the two sizes interleaved in one run (BM_CostGrowth).
 //
 // The packing (docs/dem-performance.md, "The packing"): the cost of a step depends on the
 // contacts and list pairs per grain, so every size must be the same kind of packing. A column
@@ -29,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -228,6 +230,57 @@ void BM_DenseStep(benchmark::State& state) {
 BENCHMARK(BM_DenseStep)
     ->ArgNames({"grains", "threads", "integrator"})
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}, {0, 1}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The cost growth 10^3 -> 10^5 measured in one run: the host's speed drifts by up to 1.5x within
+// minutes (docs/dem-performance.md), more than the 30 % the aim allows, so the two sizes run
+// interleaved, in slices of ~50 ms each (3 steps of 10^5 grains, then as many 10^3 steps as
+// took as long in the previous slice), for `DFB_DEM_BENCH_ROUNDS` rounds (default 20). Both
+// worlds continue from their prepared packings. Counters: the particle-steps per second of each
+// size and cost_growth = (time per particle-step at 10^5) / (at 10^3).
+void BM_CostGrowth(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const Integrator kind = state.range(1) == 0 ? Integrator::kGear5 : Integrator::kVelocityVerlet;
+  Packing small = packing(1000, kind), large = packing(100000, kind);
+  const char* r = std::getenv("DFB_DEM_BENCH_ROUNDS");
+  const int rounds = r ? std::max(std::atoi(r), 1) : 20;
+  omp_set_num_threads(threads);
+  using Clock = std::chrono::steady_clock;
+  auto timed = [](Packing& pk, std::uint64_t steps) {
+    const auto t0 = Clock::now();
+    pk.world.step_n(steps, pk.dt);
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const double ns = static_cast<double>(small.world.grains().size());
+  const double nl = static_cast<double>(large.world.grains().size());
+  constexpr std::uint64_t kLargeSteps = 3;
+  double t_small = 0, t_large = 0, steps_small = 0, steps_large = 0;
+  std::uint64_t slice = 100;  // 10^3 steps per slice, matched to the last 10^5 slice's time
+  for (auto _ : state) {
+    for (int round = 0; round < rounds; ++round) {
+      const double tl = timed(large, kLargeSteps);
+      const double ts = timed(small, slice);
+      t_large += tl;
+      t_small += ts;
+      steps_large += kLargeSteps;
+      steps_small += static_cast<double>(slice);
+      slice = std::clamp<std::uint64_t>(
+          static_cast<std::uint64_t>(static_cast<double>(slice) * tl / std::max(ts, 1e-9)), 10,
+          100000);
+    }
+  }
+  const double rate_small = ns * steps_small / t_small, rate_large = nl * steps_large / t_large;
+  state.counters["psteps_1e3"] = rate_small;
+  state.counters["psteps_1e5"] = rate_large;
+  state.counters["cost_growth"] = rate_small / rate_large;
+  state.counters["threads"] = threads;
+}
+
+BENCHMARK(BM_CostGrowth)
+    ->ArgNames({"threads", "integrator"})
+    ->ArgsProduct({{1}, {0, 1}})  // the aim is per core (10^3 grains run on one thread anyway)
+    ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
