@@ -218,10 +218,17 @@ class World {
   std::vector<Vec3> wall_velocity_;
   std::vector<WallLoad> wall_loads_;
   double wall_load_time_ = 0.0, wall_work_ = 0.0, wall_power_ = 0.0;
-  // per step: offsets at the evaluation time; force sums per (block, wall), summed in block
-  // order after the sweep
+  // per step: offsets at the evaluation time; the wall contacts of each thread block in grain
+  // order (wall, force on the grain, normal force), summed in block order after the sweep, so
+  // every wall's sum runs over its contacts in grain order whatever the blocks
+  struct WallHit {
+    std::uint32_t wall = 0;
+    Vec3 force;
+    double normal = 0.0;
+  };
   std::vector<Vec3> wall_shift_;
-  std::vector<WallLoad> wall_block_;
+  std::vector<std::vector<WallHit>> wall_hits_;
+  std::vector<WallLoad> wall_sum_;  // scratch of end_wall_step
   // Per grain: whether it may touch a wall before the list is rebuilt (refresh_wall_flags);
   // the walls' offsets when the flags were set. The sweep skips the walls of the others.
   std::vector<unsigned char> near_wall_;

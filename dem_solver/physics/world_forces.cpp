@@ -197,7 +197,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   const std::size_t b0 = block_[block], b1 = block_[block + 1];
   SweepCounts out;
   PairBatch batch;
-  WallLoad* wall_load = wall_block_.data() + static_cast<std::size_t>(block) * walls_.size();
+  std::vector<WallHit>& wall_hits = wall_hits_[static_cast<std::size_t>(block)];
   std::uint32_t c = cross_block_start_[block];  // next cross pair met in this block
   std::size_t started = b0;                     // grains [b0, started) have their sums begun
   auto begin_sums = [&](std::size_t need) {
@@ -283,9 +283,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
         const ContactResult res = evaluate_contact(wlaw, g, kin, dt, nullptr);
         f += res.force;
         t += res.torque_i;
-        WallLoad& load = wall_load[wi];
-        load.impulse -= res.force;
-        load.normal_impulse += res.normal_force;
+        wall_hits.push_back({static_cast<std::uint32_t>(wi), res.force, res.normal_force});
         ++out.wall;
       }
     }

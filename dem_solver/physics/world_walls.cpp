@@ -5,11 +5,13 @@
 // normals and overlaps (a translation changes neither). The partner velocity of the contact is
 // the wall's, so damping and friction see the relative velocity grain - wall.
 //
-// Loads: each block of the sweep sums, per wall, the force the wall receives (-F on the grain)
-// and the normal force magnitudes; after the sweep the blocks are added in block order and
-// times dt give the step's impulse. The grains' motion is bit-identical for any thread count;
-// the wall loads are bit-identical for a given thread count (restarts) and differ by round-off
-// between thread counts (another grouping of the same sum).
+// Loads: each block of the sweep lists its grains' wall contacts in grain order (wall, force on
+// the grain, normal force magnitude); after the sweep the lists are read in block order, i.e.
+// in grain order, each wall summing the force it receives (-F) and the normal forces, times dt
+// the step's impulse. The sum is the same sequence of additions for any thread count, so the
+// wall loads are bit-identical whatever the thread count, as the grains' motion is (until
+// 2026-12-14 each block summed per wall and the block sums were added: another grouping, which
+// differed by round-off between thread counts).
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -68,7 +70,8 @@ void World::begin_wall_step(double dt, int blocks) {
   const std::size_t m = walls_.size();
   wall_shift_.resize(m);
   for (std::size_t i = 0; i < m; ++i) wall_shift_[i] = wall_offset(i, t);
-  wall_block_.assign(m * static_cast<std::size_t>(blocks), WallLoad{});
+  wall_hits_.resize(static_cast<std::size_t>(blocks));
+  for (std::vector<WallHit>& h : wall_hits_) h.clear();
 }
 
 void World::refresh_wall_flags() {
@@ -101,14 +104,16 @@ void World::end_wall_step(double dt) {
     wall_power_ = 0.0;
     return;
   }
-  const std::size_t blocks = wall_block_.size() / m;
+  // Blocks in block order are the grains in order: each wall sums its contacts in grain order.
+  wall_sum_.assign(m, WallLoad{});
+  for (const std::vector<WallHit>& hits : wall_hits_)
+    for (const WallHit& h : hits) {
+      wall_sum_[h.wall].impulse -= h.force;
+      wall_sum_[h.wall].normal_impulse += h.normal;
+    }
   double power = 0.0;
   for (std::size_t i = 0; i < m; ++i) {
-    WallLoad sum;
-    for (std::size_t b = 0; b < blocks; ++b) {
-      sum.impulse += wall_block_[b * m + i].impulse;
-      sum.normal_impulse += wall_block_[b * m + i].normal_impulse;
-    }
+    const WallLoad& sum = wall_sum_[i];
     wall_loads_[i].impulse += sum.impulse * dt;
     wall_loads_[i].normal_impulse += sum.normal_impulse * dt;
     power -= dot(wall_velocity_[i], sum.impulse);  // the grains get -(what the wall receives)

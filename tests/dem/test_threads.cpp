@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <random>
+
+#include "dense_packing.hpp"
 #include "helpers.hpp"
 
 namespace dfb::dem {
@@ -47,6 +50,32 @@ TEST(DemThreads, StepNEqualsRepeatedSteps) {
   EXPECT_GT(a.grain_contact_count(), 0u);
   EXPECT_TRUE(test::same_bits(save_checkpoint(a), save_checkpoint(b)));
   EXPECT_TRUE(test::same_bits(a.node_forces(), b.node_forces()));
+}
+
+// The wall loads too: the box's six faces touch grains of both thread blocks of a 1024-grain
+// packing (stirred, so the contacts change); each face sums its contacts in grain order
+// whatever the blocks (world_walls.cpp). Before 2026-12-14 the blocks' per-wall sums were added,
+// and the loads differed by round-off between one and two threads.
+TEST(DemThreads, WallLoadsAreBitIdenticalOnOneAndTwoThreads) {
+  const int saved = omp_get_max_threads();
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    test::DensePacking pk = test::make_dense_packing(16, 16, 8);
+    World& w = pk.world;
+    GrainState s = w.grains();
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    for (Vec3& v : s.v) v = {u(rng), u(rng), u(rng)};
+    w.restore(s, w.node_springs(), w.nodes(), w.node_impulse(), w.internal());
+    w.step_n(300, 3e-7);
+    return save_checkpoint(w);
+  };
+  const Checkpoint one = run(1), two = run(2);
+  omp_set_num_threads(saved);
+  ASSERT_EQ(one.grain_id.size(), 1024u);  // kParallelMin: two threads run two blocks
+  EXPECT_FALSE(one.wall_data.empty());
+  EXPECT_TRUE(test::same_bits(one.wall_data, two.wall_data));
+  EXPECT_TRUE(test::same_bits(one, two));
 }
 
 }  // namespace
