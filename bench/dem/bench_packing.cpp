@@ -1,7 +1,8 @@
 // Particle-steps per second and contacts per grain for the same settled dense packing of 1e3,
 // 1e4 and 1e5 frictional Hertz grains (paper law: Hertz + viscoelastic damping + viscous/Coulomb
-// tangential), Gear integrator, on 1 and 2 OpenMP threads (BM_DenseStep); and the cost growth
-// from 1e3 to 1e5 grains with the two sizes interleaved in one run (BM_CostGrowth).
+// tangential), Gear and velocity Verlet, on 1 and 2 OpenMP threads (BM_DenseStep); and the cost
+// growth from 1e3 to 1e5 grains on one thread, the two sizes interleaved in one run
+// (BM_CostGrowth).
 //
 // The packing (docs/dem-performance.md, "The packing"): the cost of a step depends on the
 // contacts and list pairs per grain, so every size must be the same kind of packing. A column
@@ -238,14 +239,14 @@ BENCHMARK(BM_DenseStep)
 // interleaved, in slices of ~50 ms each (3 steps of 10^5 grains, then as many 10^3 steps as
 // took as long in the previous slice), for `DFB_DEM_BENCH_ROUNDS` rounds (default 20). Both
 // worlds continue from their prepared packings. Counters: the particle-steps per second of each
-// size and cost_growth = (time per particle-step at 10^5) / (at 10^3).
+// size and cost_growth = (time per particle-step at 10^5) / (at 10^3). One thread: the aim is
+// per core, and the 10^3 packing (1008 grains, below kParallelMin) runs on one thread anyway.
 void BM_CostGrowth(benchmark::State& state) {
-  const int threads = static_cast<int>(state.range(0));
-  const Integrator kind = state.range(1) == 0 ? Integrator::kGear5 : Integrator::kVelocityVerlet;
+  const Integrator kind = state.range(0) == 0 ? Integrator::kGear5 : Integrator::kVelocityVerlet;
   Packing small = packing(1000, kind), large = packing(100000, kind);
   const char* r = std::getenv("DFB_DEM_BENCH_ROUNDS");
   const int rounds = r ? std::max(std::atoi(r), 1) : 20;
-  omp_set_num_threads(threads);
+  omp_set_num_threads(1);
   using Clock = std::chrono::steady_clock;
   auto timed = [](Packing& pk, std::uint64_t steps) {
     const auto t0 = Clock::now();
@@ -274,12 +275,11 @@ void BM_CostGrowth(benchmark::State& state) {
   state.counters["psteps_1e3"] = rate_small;
   state.counters["psteps_1e5"] = rate_large;
   state.counters["cost_growth"] = rate_small / rate_large;
-  state.counters["threads"] = threads;
 }
 
 BENCHMARK(BM_CostGrowth)
-    ->ArgNames({"threads", "integrator"})
-    ->ArgsProduct({{1}, {0, 1}})  // the aim is per core (10^3 grains run on one thread anyway)
+    ->ArgNames({"integrator"})
+    ->ArgsProduct({{0, 1}})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

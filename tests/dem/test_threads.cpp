@@ -64,10 +64,10 @@ TEST(DemThreads, WallLoadsAreBitIdenticalOnOneAndTwoThreads) {
     World& w = pk.world;
     GrainState s = w.grains();
     std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);  // m/s: the impact speed of dt's scale
     for (Vec3& v : s.v) v = {u(rng), u(rng), u(rng)};
     w.restore(s, w.node_springs(), w.nodes(), w.node_impulse(), w.internal());
-    w.step_n(300, 3e-7);
+    w.step_n(300, 3e-7);  // below the packing's recommended Gear step, 3.6e-7 s
     return save_checkpoint(w);
   };
   const Checkpoint one = run(1), two = run(2);
