@@ -253,8 +253,8 @@ void BM_CostGrowth(benchmark::State& state) {
     pk.world.step_n(steps, pk.dt);
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  const double ns = static_cast<double>(small.world.grains().size());
-  const double nl = static_cast<double>(large.world.grains().size());
+  const double grains_small = static_cast<double>(small.world.grains().size());
+  const double grains_large = static_cast<double>(large.world.grains().size());
   constexpr std::uint64_t kLargeSteps = 3;
   double t_small = 0, t_large = 0, steps_small = 0, steps_large = 0;
   std::uint64_t slice = 100;  // 10^3 steps per slice, matched to the last 10^5 slice's time
@@ -271,7 +271,8 @@ void BM_CostGrowth(benchmark::State& state) {
           100000);
     }
   }
-  const double rate_small = ns * steps_small / t_small, rate_large = nl * steps_large / t_large;
+  const double rate_small = grains_small * steps_small / t_small;
+  const double rate_large = grains_large * steps_large / t_large;
   state.counters["psteps_1e3"] = rate_small;
   state.counters["psteps_1e5"] = rate_large;
   state.counters["cost_growth"] = rate_small / rate_large;

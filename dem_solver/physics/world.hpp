@@ -228,7 +228,6 @@ class World {
   };
   std::vector<Vec3> wall_shift_;
   std::vector<std::vector<WallHit>> wall_hits_;
-  std::vector<WallLoad> wall_sum_;  // scratch of end_wall_step
   // Per grain: whether it may touch a wall before the list is rebuilt (refresh_wall_flags);
   // the walls' offsets when the flags were set. The sweep skips the walls of the others.
   std::vector<unsigned char> near_wall_;

@@ -105,15 +105,15 @@ void World::end_wall_step(double dt) {
     return;
   }
   // Blocks in block order are the grains in order: each wall sums its contacts in grain order.
-  wall_sum_.assign(m, WallLoad{});
+  std::vector<WallLoad> sums(m);
   for (const std::vector<WallHit>& hits : wall_hits_)
     for (const WallHit& h : hits) {
-      wall_sum_[h.wall].impulse -= h.force;
-      wall_sum_[h.wall].normal_impulse += h.normal;
+      sums[h.wall].impulse -= h.force;
+      sums[h.wall].normal_impulse += h.normal;
     }
   double power = 0.0;
   for (std::size_t i = 0; i < m; ++i) {
-    const WallLoad& sum = wall_sum_[i];
+    const WallLoad& sum = sums[i];
     wall_loads_[i].impulse += sum.impulse * dt;
     wall_loads_[i].normal_impulse += sum.normal_impulse * dt;
     power -= dot(wall_velocity_[i], sum.impulse);  // the grains get -(what the wall receives)

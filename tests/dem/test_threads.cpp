@@ -68,12 +68,13 @@ TEST(DemThreads, WallLoadsAreBitIdenticalOnOneAndTwoThreads) {
     for (Vec3& v : s.v) v = {u(rng), u(rng), u(rng)};
     w.restore(s, w.node_springs(), w.nodes(), w.node_impulse(), w.internal());
     w.step_n(300, 3e-7);  // below the packing's recommended Gear step, 3.6e-7 s
-    return save_checkpoint(w);
+    return std::pair{save_checkpoint(w), w.wall_loads()[0].normal_impulse};
   };
-  const Checkpoint one = run(1), two = run(2);
+  const auto [one, pressed] = run(1);
+  const Checkpoint two = run(2).first;
   omp_set_num_threads(saved);
   ASSERT_EQ(one.grain_id.size(), 1024u);  // kParallelMin: two threads run two blocks
-  EXPECT_FALSE(one.wall_data.empty());
+  EXPECT_GT(pressed, 0.0);                // the walls were pressed: the loads are not all zero
   EXPECT_TRUE(test::same_bits(one.wall_data, two.wall_data));
   EXPECT_TRUE(test::same_bits(one, two));
 }
