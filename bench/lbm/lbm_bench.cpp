@@ -1,11 +1,13 @@
 // LBM throughput benchmark (not a test): MLUPS of (a) a plain D3Q19 BGK box, (b) a free-surface
 // Bingham dam break counting liquid + interface cells, (c) the dam break with 1000 immersed
 // grains, each on 1 and 2 OpenMP threads, beside a STREAM-style triad measured in the same run
-// and the roofline it implies; (d) is (c) with grains that move every step (re-mapped each step).
+// and the roofline it implies; (d) is (c) with grains that move every window (re-mapped each
+// window). A coupling window is two steps (the solver takes them as one in-place pair).
 // Besides MLUPS per wall-clock second each case prints MLUPS per CPU second: cells / process CPU
 // time of all threads, i.e. the rate of one core (on a shared machine the wall clock also counts
 // the time spent waiting for a core).
-// Case (a) runs the AA pattern (one array, two steps in place per pair, docs/lbm.md section 8).
+// Case (a) runs the AA pattern (one array, two steps in place per pair, docs/lbm.md section 8),
+// and so do (b)-(d), with the general sweep (SweepMode::kPush, then kLocal).
 // (b)-(d) run interleaved, ten steps of each in turn, so their ratios are taken over the same
 // minutes of a host whose speed drifts (on this VM by up to 1.5x within an hour); only the
 // solver's coupling and step are timed.
@@ -121,23 +123,32 @@ class DamCase {
 
   // `steps` more timed steps. Only the coupling and the step are timed: counting the active
   // cells scans the whole grid and is the bench's work, not the solver's.
+  // Windows of two steps: the active cells are counted before and after a window (their mean
+  // stands for both steps; a dam break changes them by ~0.1 % per step).
   void run(int steps) {
-    for (int k = 0; k < steps; ++k) {
-      for (Cell f : solver_.state().flag) active_ += f == Cell::kLiquid || f == Cell::kInterface;
+    auto active = [&] {
+      long long a = 0;
+      for (Cell f : solver_.state().flag) a += f == Cell::kLiquid || f == Cell::kInterface;
+      return a;
+    };
+    for (int k = 0; k < steps; k += 2) {
+      const long long before = active();
       const auto t0 = Clock::now();
       const double c0 = cpu_seconds();
       if (which_ == 'd') {  // moving grains
         for (std::size_t i = 0; i < gs_.size(); ++i) {
-          gs_[i].velocity = drift_[i];  // lattice units: dx = dt = 1
-          gs_[i].position = {gs_[i].position.x + drift_[i].x, gs_[i].position.y + drift_[i].y,
-                             gs_[i].position.z + drift_[i].z};
+          gs_[i].velocity = drift_[i];  // lattice units: dx = dt = 1, two steps per window
+          gs_[i].position = {gs_[i].position.x + 2 * drift_[i].x,
+                             gs_[i].position.y + 2 * drift_[i].y,
+                             gs_[i].position.z + 2 * drift_[i].z};
         }
       }
-      if (!gs_.empty()) solver_.set_grains(gs_);  // one coupling window per step
-      solver_.advance(1);
+      if (!gs_.empty()) solver_.set_grains(gs_);  // one coupling window
+      solver_.advance(2);
       seconds_ += seconds_since(t0);
       cpu_ += cpu_seconds() - c0;
-      ++steps_;
+      active_ += before + active();
+      steps_ += 2;
     }
   }
 

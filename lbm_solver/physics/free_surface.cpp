@@ -100,7 +100,8 @@ void box_neighbours(const Grid& g, std::size_t idx, int r, Fn&& fn) {
 constexpr int kDropletCells = 8;
 
 void merge_droplets(State& s, std::vector<double>& other, std::vector<double>& rho,
-                    const LatticeModel& m, ConversionScratch& sc, ConversionCounts& cnt) {
+                    const LatticeModel& m, ConversionScratch& sc, ConversionCounts& cnt,
+                    bool pushed) {
   const Grid& g = s.grid;
   const Neighbours nbs(g);
   const std::size_t n = g.cells(), fs = g.stride();
@@ -161,13 +162,14 @@ void merge_droplets(State& s, std::vector<double>& other, std::vector<double>& r
         s.flag[c] = Cell::kGas;
         s.mass[c] = 0.0;
         s.fill[c] = 0.0;
-        for (int q = 0; q < kQ; ++q) s.f[q * fs + c] = other[q * fs + c] = 0.0;
+        for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, c)] = other[q * fs + c] = 0.0;
+        sc.gone.push_back(c);
         ++cnt.droplet_cells_merged;
       } else {
         const double u[3] = {-0.5 * m.g[0], -0.5 * m.g[1], -0.5 * m.g[2]};  // post-collision
         double feq[kQ];
         equilibrium(rho[c], u, feq);
-        for (int q = 0; q < kQ; ++q) s.f[q * fs + c] = feq[q];
+        for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, c)] = feq[q];
         ++cnt.droplet_cells_stopped;
       }
     }
@@ -178,7 +180,7 @@ void merge_droplets(State& s, std::vector<double>& other, std::vector<double>& r
 }  // namespace
 
 ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector<double>& rho,
-                               const LatticeModel& m, ConversionScratch& sc) {
+                               const LatticeModel& m, ConversionScratch& sc, bool pushed) {
   const Grid& g = s.grid;
   const Neighbours nbs(g);
   const std::size_t n = g.cells(), fs = g.stride();
@@ -190,6 +192,7 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
   to_gas.clear();
   fresh.clear();
   sc.added.clear();  // cells that become interface cells (fresh ones, liquid next to new gas)
+  sc.gone.clear();   // cells that become gas
   collect_interface(s, sc.interface);
   for (const Site& c : sc.interface) {
     const std::size_t i = c.idx;
@@ -221,7 +224,7 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
       const Cell c = s.flag[nb];
       if ((c != Cell::kLiquid && c != Cell::kInterface) || mark[nb] == kNewInterface) return;
       double fc[kQ], r, j[3];
-      for (int q = 0; q < kQ; ++q) fc[q] = s.f[q * fs + nb];
+      for (int q = 0; q < kQ; ++q) fc[q] = s.f[f_index(g, pushed, q, nb)];
       moments(fc, r, j);
       rs += r;
       for (int a = 0; a < 3; ++a) us[a] += j[a] / r - 0.5 * m.g[a];  // post-collision f
@@ -232,7 +235,7 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
                          cnt_nb ? us[2] / cnt_nb : 0.0};
     double feq[kQ];
     equilibrium(r, u, feq);
-    for (int q = 0; q < kQ; ++q) s.f[q * fs + i] = feq[q];
+    for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, i)] = feq[q];
     s.flag[i] = Cell::kInterface;
     s.mass[i] = 0.0;
     rho[i] = r;
@@ -283,11 +286,11 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
         if (s.flag[nb] == Cell::kLiquid && mark[nb] == kNone) liq.push_back(nb);
       });
       const double share = excess / double(liq.size() + 1);
-      for (int q = 0; q < kQ; ++q) s.f[q * fs + i] += kW[q] * share;
+      for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, i)] += kW[q] * share;
       rho[i] += share;
       s.mass[i] = rho[i];
       for (std::size_t nb : liq) {
-        for (int q = 0; q < kQ; ++q) s.f[q * fs + nb] += kW[q] * share;
+        for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, nb)] += kW[q] * share;
         rho[nb] += share;
         s.mass[nb] += share;
       }
@@ -302,7 +305,8 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
     s.flag[i] = Cell::kGas;
     s.mass[i] = 0.0;
     s.fill[i] = 0.0;
-    for (int q = 0; q < kQ; ++q) s.f[q * fs + i] = other[q * fs + i] = 0.0;
+    for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, i)] = other[q * fs + i] = 0.0;
+    sc.gone.push_back(i);
     ++cnt.to_gas;
   }
   // Every mark set above belongs to one of these cells: back to all zero.
@@ -320,7 +324,19 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
   sc.visit.resize(sc.interface.size() + sc.added.size());
   std::merge(sc.interface.begin(), sc.interface.end(), sc.added.begin(), sc.added.end(),
              sc.visit.begin(), by_index);
-  merge_droplets(s, other, rho, m, sc, cnt);
+  merge_droplets(s, other, rho, m, sc, cnt, pushed);
+  if (pushed) {
+    // A new gas cell's own slots, in the pushed layout, hold what its fluid neighbours sent it
+    // (read and zeroed by them in the second step) and, towards the others, its own stale
+    // values of the step before, which nobody sent over: zeroed here, so that the pair leaves
+    // gas cells at zero.
+    for (std::size_t i : sc.gone) {
+      const Xyz c = coords(g, i);
+      for_each_neighbour(g, c.x, c.y, c.z, [&](int q, std::size_t nb) {
+        if (s.flag[nb] != Cell::kLiquid && s.flag[nb] != Cell::kInterface) s.f[q * fs + i] = 0.0;
+      });
+    }
+  }
   for (const Site& c : sc.visit) {
     if (s.flag[c.idx] == Cell::kInterface) s.fill[c.idx] = s.mass[c.idx] / rho[c.idx];
   }

@@ -42,11 +42,15 @@ struct ConversionScratch {
   };
   std::vector<std::uint8_t> mark;  // per cell, all zero between calls
   std::vector<Site> interface, added, visit;
+  std::vector<std::size_t> gone;  // cells that became gas
   std::vector<std::size_t> to_liquid, to_gas, fresh, seen, cluster, liquid;
 };
 
+// pushed: s.f is in the pushed layout of f_index() (between the steps of an AA pair); other
+// is then unused but still zeroed at new gas cells.
 ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector<double>& rho,
-                               const LatticeModel& m, ConversionScratch& scratch);
+                               const LatticeModel& m, ConversionScratch& scratch,
+                               bool pushed = false);
 
 // Neighbours of cell (x,y,z) in the 18 non-rest directions, honouring periodicity; faces that
 // are not periodic have no neighbour beyond them. fn(q, neighbour_index).

@@ -38,6 +38,15 @@ inline DFB_LBM_INLINE V load(const double* p) {
 inline DFB_LBM_INLINE void store(double* p, V v) {
   std::memcpy(p, &v, sizeof v);
 }
+// Stores lanes [from, to) of v to p[from, to) and leaves the others untouched.
+inline DFB_LBM_INLINE void store_lanes(double* p, V v, int from, int to) {
+#if defined(__AVX512F__)
+  const unsigned m = (0xFFu << from) & (0xFFu >> (8 - to));
+  _mm512_mask_storeu_pd(p, __mmask8(m), reinterpret_cast<__m512d>(v));
+#else
+  for (int l = from; l < to; ++l) p[l] = v[l];
+#endif
+}
 // Non-temporal store (p aligned to sizeof(V)): the line is written without being read first,
 // which saves the write-allocate traffic (a third of the bytes of a pull step out of cache).
 // Call fence() before other threads read what was stored.

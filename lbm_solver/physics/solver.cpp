@@ -1,6 +1,7 @@
 #include "lbm_solver/physics/solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -31,7 +32,97 @@ Solver::Solver(State initial, const ModelSpec& spec)
   const int dims[3] = {state_.grid.nx, state_.grid.ny, state_.grid.nz};
   for (int a = 0; a < 3; ++a) axis_[a] = axis_table(dims[a], state_.grid.periodic[a]);
   refresh_features();
+  check_surface();
   reference_mass_ = lattice_mass(state_) + state_.outflow_mass;
+}
+
+void Solver::check_surface() {
+  const Grid& g = state_.grid;
+  in_place_ok_ = true;
+  near_outflow_.clear();
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t i = g.index(x, y, z);
+        const Cell c = state_.flag[i];
+        if (c == Cell::kWall || c == Cell::kOutflow) continue;
+        bool gas = false, outflow = false;
+        for_each_neighbour(g, x, y, z, [&](int, std::size_t nb) {
+          gas = gas || state_.flag[nb] == Cell::kGas;
+          outflow = outflow || state_.flag[nb] == Cell::kOutflow;
+        });
+        if (c == Cell::kLiquid && gas) in_place_ok_ = false;
+        if (outflow) near_outflow_.push_back(i);
+      }
+  snap_of_cell_.assign(in_place_ok_ ? g.cells() : 0, -1);
+}
+
+void Solver::take_snapshot(bool pushed) {
+  // Interface cells in index order, eight flags at a time (interface is the only flag 2), then
+  // the fluid cells next to outflow cells that are not interface cells.
+  const Grid& g = state_.grid;
+  const Cell* fl = state_.flag.data();
+  const std::size_t n = g.cells();
+  constexpr std::uint64_t kOnes = 0x0101010101010101ULL, kHigh = 0x8080808080808080ULL;
+  snap_cells_.clear();
+  std::size_t i = 0;
+  if (features_.free_surface) {
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, fl + i, 8);
+      const std::uint64_t t = w ^ (2 * kOnes);  // zero bytes where the flag is 2
+      if (((t - kOnes) & ~t & kHigh) == 0) continue;
+      for (std::size_t k = i; k < i + 8; ++k)
+        if (fl[k] == Cell::kInterface) snap_cells_.push_back(k);
+    }
+    for (; i < n; ++i)
+      if (fl[i] == Cell::kInterface) snap_cells_.push_back(i);
+  }
+  for (std::size_t c : near_outflow_)
+    if (fl[c] == Cell::kLiquid) snap_cells_.push_back(c);
+  const std::size_t count = snap_cells_.size(), fs = g.stride();
+  snap_.resize(count * kQ);
+  // Direction by direction: the cells of a row are neighbours, so each direction's values are
+  // read as a few sequential runs (cell by cell the 19 arrays made the snapshot latency-bound:
+  // 12 % of a dam-break step), and the cells of a flow front, one per row, are prefetched so
+  // that their misses overlap. Away from the grid faces the pushed layout is a fixed offset per
+  // direction; on a face the neighbour comes from the axis tables (periodic or none).
+  snap_xyz_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t c = snap_cells_[k];
+    snap_of_cell_[c] = std::int32_t(k);
+    const std::size_t yz = c / std::size_t(g.nx);
+    std::array<int, 4>& p = snap_xyz_[k];
+    p = {int(c % std::size_t(g.nx)), int(yz % std::size_t(g.ny)), int(yz / std::size_t(g.ny)), 0};
+    p[3] = p[0] == 0 || p[0] + 1 == g.nx || p[1] == 0 || p[1] + 1 == g.ny || p[2] == 0 ||
+           p[2] + 1 == g.nz;
+  }
+  const double* f = state_.f.data();
+  const int* ax[3] = {axis_[0].data(), axis_[1].data(), axis_[2].data()};
+  const int dims[3] = {g.nx, g.ny, g.nz};
+  for (int q = 0; q < kQ; ++q) {
+    const std::ptrdiff_t off =
+        pushed ? std::ptrdiff_t(opposite(q) * fs) + kC[q][0] +
+                     std::ptrdiff_t(g.nx) * (kC[q][1] + std::ptrdiff_t(g.ny) * kC[q][2])
+               : std::ptrdiff_t(q * fs);
+    auto at = [&](std::size_t k) {  // f_index(g, pushed, q, snap_cells_[k])
+      const std::size_t c = snap_cells_[k];
+      const std::array<int, 4>& p = snap_xyz_[k];
+      if (!pushed || !p[3]) return std::size_t(std::ptrdiff_t(c) + off);
+      int nb[3];
+      for (int a = 0; a < 3; ++a) {
+        nb[a] = ax[a][std::size_t(1 + kC[q][a]) * dims[a] + p[a]];
+        if (nb[a] < 0) return q * fs + c;  // beyond a closed face: the cell's own slot
+      }
+      return opposite(q) * fs + g.index(nb[0], nb[1], nb[2]);
+    };
+    double* out = snap_.data() + std::size_t(q) * count;
+    constexpr std::size_t kAhead = 16;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k + kAhead < count) __builtin_prefetch(f + at(k + kAhead));
+      out[k] = f[at(k)];
+    }
+  }
 }
 
 void Solver::refresh_features() {
@@ -75,6 +166,7 @@ void Solver::restore(const State& s) {
   other_ = state_.f;
   map_valid_ = false;  // the wall flags may differ
   refresh_features();
+  check_surface();
 }
 
 void Solver::set_grains(std::span<const GrainState> grains) {
@@ -122,11 +214,19 @@ void Solver::advance(int steps) {
       sweep_box_aa_pair(state_.grid, model_, state_.f.data());
       state_.step += 2;
     }
+  } else if (in_place_ok_) {
+    // The same for the general sweep (sweep_general.hpp, SweepMode): the first step sends the
+    // values on in place, the conversions run on that layout, the second step brings them
+    // back. Bit for bit two two-array steps.
+    for (; i + 2 <= steps; i += 2) {
+      step(SweepMode::kPush);
+      step(SweepMode::kLocal);
+    }
   }
   for (; i < steps; ++i) step();
 }
 
-void Solver::step() {
+void Solver::step(SweepMode mode) {
   if (plain_box_) {
     sweep_box(state_.grid, model_, state_.f.data(), other_.data());
     state_.f.swap(other_);
@@ -134,11 +234,17 @@ void Solver::step() {
     return;
   }
   std::fill(slot_force_.begin(), slot_force_.end(), Vec3{});
+  const bool in_place = mode != SweepMode::kTwoArrays;
+  if (in_place) take_snapshot(mode == SweepMode::kLocal);
   SweepInput in;
+  in.mode = mode;
   in.grid = &state_.grid;
   in.model = &model_;
   in.fin = state_.f.data();
-  in.fout = other_.data();
+  in.fout = in_place ? state_.f.data() : other_.data();
+  in.snap_of_cell = snap_of_cell_.data();
+  in.snap = snap_.data();
+  in.snap_count = snap_cells_.size();
   in.flag = state_.flag.data();
   in.wall_tag = state_.wall_tag.data();
   in.wall_velocity = state_.wall_velocity.data();
@@ -151,11 +257,16 @@ void Solver::step() {
   in.row_outflow = row_outflow_.data();
   for (int a = 0; a < 3; ++a) in.axis[a] = &axis_[a];
   sweep_general(in, features_);
-  state_.f.swap(other_);
+  if (in_place) {
+    for (std::size_t c : snap_cells_) snap_of_cell_[c] = -1;
+  } else {
+    state_.f.swap(other_);
+  }
   for (double r : row_outflow_) state_.outflow_mass += r;
   state_.clamp_low += in.clamp_low;
   state_.clamp_high += in.clamp_high;
-  if (features_.free_surface) convert_cells(state_, other_, rho_, model_, conversion_);
+  if (features_.free_surface)
+    convert_cells(state_, other_, rho_, model_, conversion_, mode == SweepMode::kPush);
   if (features_.grains) {
     // Per grain over its slots in order (GrainMap::slots: increasing cell index, the canonical
     // layout): the same sums, in the same order, whatever the number of threads and however the

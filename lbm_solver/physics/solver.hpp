@@ -4,6 +4,7 @@
 // No I/O, no clock: a driver calls set_grains() at a window start, advance(steps), then reads
 // window_loads() and diagnostics().
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -34,6 +35,9 @@ class Solver {
   const LatticeModel& model() const { return model_; }
   const Units& units() const { return units_; }
   Kernel kernel() const;
+  // The general kernel runs its steps in place in pairs (SweepMode::kPush then kLocal) rather
+  // than between two arrays (same results, fewer bytes moved).
+  bool in_place() const { return !plain_box_ && in_place_ok_; }
   SweepFeatures features() const { return features_; }
 
   // Grains for the next window (SI); replaces the previous set and resets the load averages.
@@ -56,15 +60,26 @@ class Solver {
   double reference_mass() const { return reference_mass_; }
 
  private:
-  void step();
+  void step(SweepMode mode = SweepMode::kTwoArrays);
   void refresh_features();
+  void check_surface();
+  void take_snapshot(bool pushed);
 
   State state_;
   Units units_;
   LatticeModel model_;
   SweepFeatures features_;
   bool plain_box_ = false;
-  bool map_valid_ = false;  // map_ was built for grains_' radii and positions
+  // No liquid cell touches a gas cell (what the in-place general sweep requires; convert_cells
+  // keeps it), checked for the initial and every restored state.
+  bool in_place_ok_ = false;
+  // In-place sweeps: the cells whose own distributions are snapshotted (interface cells and
+  // fluid cells next to outflow cells), per cell the snapshot index or -1, and the values.
+  std::vector<std::size_t> near_outflow_, snap_cells_;
+  std::vector<std::int32_t> snap_of_cell_;
+  std::vector<double> snap_;                  // snap_[q * count + k]
+  std::vector<std::array<int, 4>> snap_xyz_;  // per snapshot cell: x, y, z, on a grid face
+  bool map_valid_ = false;                    // map_ was built for grains_' radii and positions
   std::vector<double> other_, rho_, row_outflow_;
   std::vector<int> axis_[3];
   ConversionScratch conversion_;

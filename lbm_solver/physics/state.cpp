@@ -11,6 +11,21 @@ void validate(const Grid& g) {
   require_above("grid.dx", g.dx, 0.0);
 }
 
+std::size_t f_index(const Grid& g, bool pushed, int q, std::size_t i) {
+  const std::size_t fs = g.stride();
+  if (!pushed || q == 0) return std::size_t(q) * fs + i;
+  int c[3] = {int(i % std::size_t(g.nx)), int(i / std::size_t(g.nx) % std::size_t(g.ny)),
+              int(i / (std::size_t(g.nx) * std::size_t(g.ny)))};
+  const int n[3] = {g.nx, g.ny, g.nz};
+  for (int a = 0; a < 3; ++a) {
+    c[a] += kC[q][a];
+    if (c[a] >= 0 && c[a] < n[a]) continue;
+    if (!g.periodic[a]) return std::size_t(q) * fs + i;
+    c[a] = wrap(c[a], n[a]);
+  }
+  return std::size_t(opposite(q)) * fs + g.index(c[0], c[1], c[2]);
+}
+
 namespace {
 const Grid& checked(const Grid& g) {
   validate(g);

@@ -43,6 +43,13 @@ struct Grid {
 // Throws std::invalid_argument unless all sizes are >= 1 and dx > 0.
 void validate(const Grid& g);
 
+// Index in State::f of the post-collision f_q of cell i. In the usual layout q * stride + i.
+// In the pushed layout, which only exists inside Solver::advance between the two steps of an
+// AA pair (sweep_general.hpp, SweepMode::kPush), the value was sent on towards its destination
+// and lies in slot opp(q) of cell i + c_q, or in slot q of i itself where i + c_q is beyond a
+// closed face.
+std::size_t f_index(const Grid& g, bool pushed, int q, std::size_t i);
+
 struct State {
   Grid grid;
   // Post-collision distributions, structure of arrays: f[q * grid.stride() + index], size

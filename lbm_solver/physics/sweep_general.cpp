@@ -43,14 +43,69 @@ inline void fluid_extent(const Cell* row, int nx, int& lo, int& hi) {
 struct Batch {
   alignas(64) double f[kQ][kLanes];
   std::size_t idx[kLanes];
+  std::size_t out[kQ][kLanes];  // kPush only: where each post-collision value goes
   double dm[kLanes];
   std::int32_t slot[kLanes];
   bool interface[kLanes];
   int count = 0;
 };
 
-template <bool kFs, bool kGrains, bool kRheo, bool kTrt>
+// Scalar collision of one pulled cell (any rheology; Herschel-Bulkley takes this path): f in,
+// post-collision f out, returns the density. One out-of-line instance per physics, shared by
+// the three sweep modes, so that they compute the same bits (inlined into each mode, the
+// compiler contracted multiply-adds differently: differences of 1e-18 after a few steps).
+template <bool kGrains, bool kRheo, bool kTrt>
+[[gnu::noinline]] double collide_one(const LatticeModel& m, SweepInput& in, std::size_t idx,
+                                     double* f, std::uint64_t& n_low, std::uint64_t& n_high) {
+  double rho, j[3];
+  moments(f, rho, j);
+  double F[3] = {rho * m.g[0], rho * m.g[1], rho * m.g[2]};
+  double tau = m.tau0;
+  bool in_grain = false;
+  if constexpr (kGrains) {
+    const std::int32_t s = in.grain_slot[idx];
+    if (s >= 0) {
+      // p = rho (u_g - u_f): relaxes the fluid towards the grain (docs/lbm.md, IBM sign).
+      const Vec3 ug = in.slot_velocity[s];
+      const double p[3] = {rho * ug.x - (j[0] + 0.5 * F[0]), rho * ug.y - (j[1] + 0.5 * F[1]),
+                           rho * ug.z - (j[2] + 0.5 * F[2])};
+      in.slot_force[s] = {p[0], p[1], p[2]};
+      F[0] += p[0];
+      F[1] += p[1];
+      F[2] += p[2];
+      tau = m.grain_tau;
+      in_grain = true;
+    }
+  }
+  const double u[3] = {(j[0] + 0.5 * F[0]) / rho, (j[1] + 0.5 * F[1]) / rho,
+                       (j[2] + 0.5 * F[2]) / rho};
+  double feq[kQ], s[kQ];
+  equilibrium(rho, u, feq);
+  if constexpr (kRheo) {
+    if (!in_grain) {
+      tau = rheology_tau(m.rheology, strain_flux(f, feq, u, F), rho);
+      if (tau < m.tau_min) {
+        tau = m.tau_min;
+        ++n_low;
+      } else if (tau > m.tau_max) {
+        tau = m.tau_max;
+        ++n_high;
+      }
+    }
+  }
+  guo_source(u, F, s);
+  const double omega = 1.0 / tau;
+  if constexpr (kTrt) {
+    relax_trt(f, feq, s, omega, trt_omega_minus(omega, m.trt_magic));
+  } else {
+    relax_bgk(f, feq, s, omega);
+  }
+  return rho;
+}
+
+template <SweepMode kMode, bool kFs, bool kGrains, bool kRheo, bool kTrt>
 void sweep_impl(SweepInput& in) {
+  constexpr bool kAa = kMode != SweepMode::kTwoArrays;
   const Grid& g = *in.grid;
   const LatticeModel& m = *in.model;
   const int nx = g.nx, ny = g.ny, nz = g.nz;
@@ -86,50 +141,101 @@ void sweep_impl(SweepInput& in) {
   // from walls (moving: + 6 w_q c_q.u_w) and closed faces, zero gradient from outflow cells (the
   // mass that leaves is added to `outflow`), gas-side reconstruction at interface cells. Returns
   // the mass an interface cell exchanges (0 otherwise).
-  // rowbase[q]: index of cell 0 of the source row of direction q, or kNoRow beyond a closed face.
+  // rowbase[q]: index of cell 0 of the source row of direction q, or kNoRow beyond a closed face;
+  // pushrow[q]: the same for the row the cell sends direction q to (y + c_y, z + c_z).
   constexpr std::size_t kNoRow = ~std::size_t(0);
-  auto pull = [&](int x, std::size_t idx, bool interface, const std::size_t* rowbase, double* f,
-                  int step, double& outflow) {
-    double fo[kQ];  // the cell's own post-collision distributions
+  // Where cell (x, idx) sends its post-collision f_q under kPush, and so where its own f_q of
+  // the previous step lies under kLocal: slot opp(q) of cell x + c_q, or slot q of the cell itself
+  // beyond a closed face (where kLocal reads it back as the bounced-back value).
+  auto push_target = [&](int q, int x, std::size_t idx, const std::size_t* pushrow) {
+    const int px = tx[std::size_t(1 + kC[q][0]) * nx + x];
+    if (px < 0 || pushrow[q] == kNoRow) return std::size_t(q) * fs + idx;
+    return std::size_t(opposite(q)) * fs + pushrow[q] + std::size_t(px);
+  };
+  auto pull = [&](int x, std::size_t idx, bool interface, const std::size_t* rowbase,
+                  const std::size_t* pushrow, double* f, int step, double& outflow) {
+    // The cell's own post-collision distributions of the previous step (fo). Two arrays: all
+    // loaded. In place: from the snapshot taken before the sweep if the cell has one (interface
+    // cells and cells next to outflow cells: the neighbours that share those values overwrite
+    // them during the sweep), else read one by one where they lie, which the sweep does only
+    // for directions towards walls, closed faces, gas or outflow cells (no neighbour writes
+    // there). Under kLocal such a location, in a wall, gas or outflow cell, is zeroed once read
+    // (only this cell reads or writes it): the pair leaves non-fluid cells as it found them.
+    double fo_buf[kQ];
+    const double* fo = fo_buf;
+    // In place: the snapshot, looked up only where it is needed (the per-cell index is a cache
+    // miss, 11 % of the one-by-one path when looked up for every cell).
+    auto from_snapshot = [&] {
+      const std::int32_t k = in.snap_of_cell[idx];
+      if (k < 0) return;
+      for (int q = 0; q < kQ; ++q) fo_buf[q] = in.snap[std::size_t(q) * in.snap_count + k];
+      fo = fo_buf;
+    };
+    if constexpr (!kAa) {
+      for (int q = 0; q < kQ; ++q) fo_buf[q] = fin[q * fs + idx];
+    } else {
+      fo = nullptr;
+      if (interface) from_snapshot();
+    }
+    auto own_at = [&](int o) {
+      if constexpr (kMode == SweepMode::kLocal) return push_target(o, x, idx, pushrow);
+      return std::size_t(o) * fs + idx;
+    };
+    auto own_f = [&](int o) {
+      if constexpr (!kAa) return fo[o];
+      return fo ? fo[o] : fin[own_at(o)];
+    };
+    auto used = [&](int o) {
+      if constexpr (kMode == SweepMode::kLocal) fout[own_at(o)] = 0.0;
+    };
     double dm = 0.0;
     bool gas_dir[kQ] = {};
     bool any_gas = false;
-    for (int q = 0; q < kQ; ++q) fo[q] = fin[q * fs + idx];
     for (int q = 0; q < kQ; ++q) {
-      const double out_q = fo[opposite(q)];  // leaves towards the source cell
+      const int o = opposite(q);
       const int sx = tx[std::size_t(1 - kC[q][0]) * nx + x];
       if (sx < 0 || rowbase[q] == kNoRow) {
-        f[q * step] = out_q;
+        f[q * step] = own_f(o);  // leaves towards the source cell, bounces back
         continue;
       }
       const std::size_t nb = rowbase[q] + std::size_t(sx);
       const Cell c = in.flag[nb];
       if (is_fluid(c)) {
-        const double fq = fin[q * fs + nb];
+        const double fq =
+            kMode == SweepMode::kLocal ? fin[std::size_t(o) * fs + idx] : fin[q * fs + nb];
         f[q * step] = fq;
         if (interface) {
-          const double ex = fq - out_q;
+          const double ex = fq - own_f(o);
           dm += (c == Cell::kLiquid) ? ex : ex * 0.5 * (in.fill[idx] + in.fill[nb]);
         }
       } else if (c == Cell::kWall) {
         const Vec3 uw = in.wall_velocity[in.wall_tag[nb]];
         const double cu = kC[q][0] * uw.x + kC[q][1] * uw.y + kC[q][2] * uw.z;
         // rho_w approximated by 1: the correction is O(u_w Ma^2) smaller than the term.
-        f[q * step] = out_q + 6.0 * kW[q] * cu;
+        f[q * step] = own_f(o) + 6.0 * kW[q] * cu;
+        used(o);
       } else if (c == Cell::kOutflow) {
-        f[q * step] = fo[q];  // zero gradient
+        if (kAa && fo == nullptr) from_snapshot();
+        const double out_q = own_f(o), back = own_f(q);
+        f[q * step] = back;  // zero gradient
         const double w = interface ? in.fill[idx] : 1.0;
-        outflow += w * (out_q - fo[q]);
-        if (interface) dm += w * (fo[q] - out_q);
+        outflow += w * (out_q - back);
+        if (interface) dm += w * (back - out_q);
+        used(o);
       } else if constexpr (kFs) {  // gas
         gas_dir[q] = true;
         any_gas = true;
       } else {
-        f[q * step] = out_q;  // without free surface a gas cell acts as a wall
+        f[q * step] = own_f(o);  // without free surface a gas cell acts as a wall
+        used(o);
       }
     }
     if (kFs && any_gas) {
       // Gas side: f_q = feq_q(rho_G, u) + feq_opp(rho_G, u) - f_opp(x), u the cell's velocity.
+      if (fo == nullptr) {  // in place, a cell without snapshot (not an interface cell)
+        for (int q = 0; q < kQ; ++q) fo_buf[q] = fin[own_at(q)];
+        fo = fo_buf;
+      }
       double r0, j0[3];
       moments(fo, r0, j0);
       const double u0[3] = {j0[0] / r0 - 0.5 * m.g[0], j0[1] / r0 - 0.5 * m.g[1],
@@ -139,57 +245,16 @@ void sweep_impl(SweepInput& in) {
         const int o = opposite(q);
         f[q * step] =
             equilibrium_q(q, m.gas_density, u0) + equilibrium_q(o, m.gas_density, u0) - fo[o];
+        used(o);
       }
     }
     return dm;
   };
-  // Scalar collision of one pulled cell (any rheology; Herschel-Bulkley takes this path).
-  auto collide_scalar = [&](std::size_t idx, double* f, double dm, bool interface,
-                            std::uint64_t& n_low, std::uint64_t& n_high) {
-    double rho, j[3];
-    moments(f, rho, j);
-    double F[3] = {rho * m.g[0], rho * m.g[1], rho * m.g[2]};
-    double tau = m.tau0;
-    bool in_grain = false;
-    if constexpr (kGrains) {
-      const std::int32_t s = in.grain_slot[idx];
-      if (s >= 0) {
-        // p = rho (u_g - u_f): relaxes the fluid towards the grain (docs/lbm.md, IBM sign).
-        const Vec3 ug = in.slot_velocity[s];
-        const double p[3] = {rho * ug.x - (j[0] + 0.5 * F[0]), rho * ug.y - (j[1] + 0.5 * F[1]),
-                             rho * ug.z - (j[2] + 0.5 * F[2])};
-        in.slot_force[s] = {p[0], p[1], p[2]};
-        F[0] += p[0];
-        F[1] += p[1];
-        F[2] += p[2];
-        tau = m.grain_tau;
-        in_grain = true;
-      }
-    }
-    const double u[3] = {(j[0] + 0.5 * F[0]) / rho, (j[1] + 0.5 * F[1]) / rho,
-                         (j[2] + 0.5 * F[2]) / rho};
-    double feq[kQ], s[kQ];
-    equilibrium(rho, u, feq);
-    if constexpr (kRheo) {
-      if (!in_grain) {
-        tau = rheology_tau(m.rheology, strain_flux(f, feq, u, F), rho);
-        if (tau < m.tau_min) {
-          tau = m.tau_min;
-          ++n_low;
-        } else if (tau > m.tau_max) {
-          tau = m.tau_max;
-          ++n_high;
-        }
-      }
-    }
-    guo_source(u, F, s);
-    const double omega = 1.0 / tau;
-    if constexpr (kTrt) {
-      relax_trt(f, feq, s, omega, trt_omega_minus(omega, m.trt_magic));
-    } else {
-      relax_bgk(f, feq, s, omega);
-    }
-    for (int q = 0; q < kQ; ++q) fout[q * fs + idx] = f[q];
+  // tgt (kPush only): where each post-collision value goes.
+  auto collide_scalar = [&](std::size_t idx, const std::size_t* tgt, double* f, double dm,
+                            bool interface, std::uint64_t& n_low, std::uint64_t& n_high) {
+    const double rho = collide_one<kGrains, kRheo, kTrt>(m, in, idx, f, n_low, n_high);
+    for (int q = 0; q < kQ; ++q) fout[kMode == SweepMode::kPush ? tgt[q] : q * fs + idx] = f[q];
     if (kFs) {
       in.rho_out[idx] = rho;
       in.mass[idx] = interface ? in.mass[idx] + dm : rho;
@@ -211,7 +276,8 @@ void sweep_impl(SweepInput& in) {
     for (int q = 0; q < kQ; ++q) simd::store(b.f[q], f[q]);
     for (int l = 0; l < b.count; ++l) {
       const std::size_t idx = b.idx[l];
-      for (int q = 0; q < kQ; ++q) fout[q * fs + idx] = b.f[q][l];
+      for (int q = 0; q < kQ; ++q)
+        fout[kMode == SweepMode::kPush ? b.out[q][l] : q * fs + idx] = b.f[q][l];
       if (kFs) {
         in.rho_out[idx] = rho[l];
         in.mass[idx] = b.interface[l] ? in.mass[idx] + b.dm[l] : rho[l];
@@ -252,16 +318,29 @@ void sweep_impl(SweepInput& in) {
         std::ptrdiff_t boff[kQ];
         double* dst[kQ];
         const Cell* frow[kQ];
-        std::size_t rowbase[kQ];
+        std::size_t rowbase[kQ], pushrow[kQ];
         for (int q = 0; q < kQ; ++q) {
           const int sy = ty[std::size_t(1 - kC[q][1]) * ny + y];
           const int sz = tz[std::size_t(1 - kC[q][2]) * nz + z];
           const bool open = sy >= 0 && sz >= 0;
           const std::size_t srow = open ? g.index(0, sy, sz) : 0;
           rowbase[q] = open ? srow : kNoRow;
-          boff[q] = open ? std::ptrdiff_t(q * fs + srow) - kC[q][0]
-                         : std::ptrdiff_t(opposite(q) * fs + row);
-          dst[q] = fout + q * fs + row;
+          const int py = ty[std::size_t(1 + kC[q][1]) * ny + y];
+          const int pz = tz[std::size_t(1 + kC[q][2]) * nz + z];
+          pushrow[q] = py >= 0 && pz >= 0 ? g.index(0, py, pz) : kNoRow;
+          const std::size_t own_q = q * fs + row;
+          if constexpr (kMode == SweepMode::kLocal) {
+            // Direction q arrived in slot opp(q) of the cell itself (also from beyond a face).
+            boff[q] = std::ptrdiff_t(opposite(q) * fs + row);
+            dst[q] = fout + own_q;
+          } else {
+            boff[q] = open ? std::ptrdiff_t(q * fs + srow) - kC[q][0]
+                           : std::ptrdiff_t(opposite(q) * fs + row);
+            // kPush: slot opp(q) of x + c_q (x + c_x stays in the row: no bulk end cells).
+            dst[q] = kMode == SweepMode::kTwoArrays || pushrow[q] == kNoRow
+                         ? fout + own_q
+                         : fout + (opposite(q) * fs + pushrow[q] + kC[q][0]);
+          }
           frow[q] = open ? in.flag + srow : liquid_row.data();
         }
         // A bulk cell is liquid and all its neighbours are liquid or interface (or beyond a
@@ -300,13 +379,13 @@ void sweep_impl(SweepInput& in) {
           });
           // At a closed x face (only then can a vector start at 0 or end at nx): the
           // directions from beyond it bounce back, the cell's own opposite distribution.
-          if (x == 0) {
+          if (kMode != SweepMode::kLocal && x == 0) {  // (kLocal: already in place)
             static_for<kQ>([&](auto q) DFB_LBM_INLINE {
               constexpr int Q = decltype(q)::value;
               if constexpr (kC[Q][0] == 1) f[Q][0] = fin[opposite(Q) * fs + row];
             });
           }
-          if (x + kLanes == nx) {
+          if (kMode != SweepMode::kLocal && x + kLanes == nx) {
             static_for<kQ>([&](auto q) DFB_LBM_INLINE {
               constexpr int Q = decltype(q)::value;
               if constexpr (kC[Q][0] == -1)
@@ -314,13 +393,47 @@ void sweep_impl(SweepInput& in) {
             });
           }
           BlockGrains bg;
-          if constexpr (kGrains) bg = {in.grain_slot + row + x, in.slot_velocity, in.slot_force};
+          std::int32_t slots[kLanes];
+          if constexpr (kGrains) {
+            bg = {in.grain_slot + row + x, in.slot_velocity, in.slot_force};
+            if (kAa && from > 0) {  // the overlapped lanes are garbage in place: no forces
+              for (int l = 0; l < kLanes; ++l) slots[l] = l < from ? -1 : bg.slot[l];
+              bg.slot = slots;
+            }
+          }
           const simd::V rho =
               simd::bulk_lanes<kTrt, kRheo, kGrains>(f, bp, bg, from, kLanes, low, high);
-          static_for<kQ>([&](auto q) DFB_LBM_INLINE { simd::store(dst[q] + x, f[q]); });
+          // In place the overlapped lanes (below `from`) recomputed cells whose slots were
+          // already overwritten: only the others are stored.
+          static_for<kQ>([&](auto q) DFB_LBM_INLINE {
+            constexpr int Q = decltype(q)::value;
+            int lo = kAa ? from : 0, hi = kLanes;
+            if constexpr (kMode == SweepMode::kPush && kC[Q][0] != 0) {
+              // At a closed x face the end lane's value for the face stays in the cell (slot Q),
+              // where the second step reads it back as the bounced-back value.
+              if (pushrow[Q] != kNoRow && kC[Q][0] == -1 && x == 0) {
+                if (lo == 0) fout[Q * fs + row] = f[Q][0];
+                lo = std::max(lo, 1);
+              }
+              if (pushrow[Q] != kNoRow && kC[Q][0] == 1 && x + kLanes == nx) {
+                fout[Q * fs + row + std::size_t(nx - 1)] = f[Q][kLanes - 1];
+                hi = kLanes - 1;
+              }
+            }
+            if (lo > 0 || hi < kLanes) {
+              simd::store_lanes(dst[Q] + x, f[Q], lo, hi);
+            } else {
+              simd::store(dst[Q] + x, f[Q]);
+            }
+          });
           if constexpr (kFs) {
-            simd::store(in.rho_out + row + x, rho);
-            simd::store(in.mass + row + x, rho);
+            if (kAa && from > 0) {
+              simd::store_lanes(in.rho_out + row + x, rho, from, kLanes);
+              simd::store_lanes(in.mass + row + x, rho, from, kLanes);
+            } else {
+              simd::store(in.rho_out + row + x, rho);
+              simd::store(in.mass + row + x, rho);
+            }
           }
         };
         auto odd_cell = [&](int x) {
@@ -342,12 +455,18 @@ void sweep_impl(SweepInput& in) {
             batch.idx[l] = idx;
             batch.interface[l] = interface;
             if constexpr (kGrains) batch.slot[l] = in.grain_slot[idx];
-            batch.dm[l] = pull(x, idx, interface, rowbase, &batch.f[0][l], kLanes, outflow);
+            if constexpr (kMode == SweepMode::kPush)
+              for (int q = 0; q < kQ; ++q) batch.out[q][l] = push_target(q, x, idx, pushrow);
+            batch.dm[l] =
+                pull(x, idx, interface, rowbase, pushrow, &batch.f[0][l], kLanes, outflow);
             if (++batch.count == kLanes) flush(batch, low, high);
           } else {
             double f[kQ];
-            const double dm = pull(x, idx, interface, rowbase, f, 1, outflow);
-            collide_scalar(idx, f, dm, interface, low, high);
+            std::size_t tgt[kQ];
+            if constexpr (kMode == SweepMode::kPush)
+              for (int q = 0; q < kQ; ++q) tgt[q] = push_target(q, x, idx, pushrow);
+            const double dm = pull(x, idx, interface, rowbase, pushrow, f, 1, outflow);
+            collide_scalar(idx, tgt, f, dm, interface, low, high);
           }
         };
         for (int x = xlo; x < xhi;) {
@@ -364,7 +483,8 @@ void sweep_impl(SweepInput& in) {
           }
           for (; x + kLanes <= e; x += kLanes) lanes(x, 0);
           // The rest by one vector ending at e, overlapping the last: its overlapped lanes are
-          // recomputed from the same inputs (same values) and not counted twice.
+          // recomputed (two arrays: from the same inputs, same values; in place: from values
+          // already overwritten, not stored) and not counted twice.
           if (x < e) lanes(e - kLanes, x - (e - kLanes));
           x = e;
         }
@@ -377,12 +497,24 @@ void sweep_impl(SweepInput& in) {
   in.clamp_high = high;
 }
 
+template <bool kFs, bool kGrains, bool kRheo, bool kTrt>
+void dispatch_mode(SweepInput& in) {
+  switch (in.mode) {
+    case SweepMode::kTwoArrays:
+      return sweep_impl<SweepMode::kTwoArrays, kFs, kGrains, kRheo, kTrt>(in);
+    case SweepMode::kPush:
+      return sweep_impl<SweepMode::kPush, kFs, kGrains, kRheo, kTrt>(in);
+    case SweepMode::kLocal:
+      return sweep_impl<SweepMode::kLocal, kFs, kGrains, kRheo, kTrt>(in);
+  }
+}
+
 template <bool kFs, bool kGrains, bool kRheo>
 void dispatch_trt(SweepInput& in) {
   if (in.model->collision == Collision::kTrt) {
-    sweep_impl<kFs, kGrains, kRheo, true>(in);
+    dispatch_mode<kFs, kGrains, kRheo, true>(in);
   } else {
-    sweep_impl<kFs, kGrains, kRheo, false>(in);
+    dispatch_mode<kFs, kGrains, kRheo, false>(in);
   }
 }
 

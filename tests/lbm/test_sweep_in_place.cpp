@@ -1,0 +1,153 @@
+// The in-place general sweep (SweepMode::kPush then kLocal, sweep_general.hpp) against two
+// two-array steps: Solver::advance(n) takes its steps in pairs in place, advance(1) takes one
+// two-array step, so advance(n) and n calls of advance(1) must leave the same State bit for
+// bit (distributions of every cell including the zeros of gas and wall cells, mass, fill, flags,
+// outflow, clamp counts) and the same grain loads. Exact equality is the right tolerance: both
+// orders evaluate the same arithmetic on the same values, only where the values are stored
+// differs.
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cstring>
+#include <span>
+
+#include "scenes.hpp"
+
+namespace dfb::lbm::test {
+namespace {
+
+struct Outcome {
+  State state;
+  std::vector<GrainLoad> loads;
+};
+
+Outcome run(const State& init, const ModelSpec& spec, std::span<const GrainState> grains, int steps,
+            bool pairs) {
+  Solver s(init, spec);
+  if (!grains.empty()) s.set_grains(grains);
+  EXPECT_TRUE(s.in_place());
+  if (pairs) {
+    s.advance(steps);
+  } else {
+    for (int k = 0; k < steps; ++k) s.advance(1);
+  }
+  return {s.state(), s.window_loads()};
+}
+
+void expect_same(const Outcome& a, const Outcome& b) {
+  EXPECT_TRUE(same_bits(a.state.f, b.state.f));
+  EXPECT_TRUE(same_bits(a.state.mass, b.state.mass));
+  EXPECT_TRUE(same_bits(a.state.fill, b.state.fill));
+  EXPECT_TRUE(same_bits(a.state.flag, b.state.flag));
+  EXPECT_TRUE(same_state(a.state, b.state));
+  ASSERT_EQ(a.loads.size(), b.loads.size());
+  EXPECT_EQ(std::memcmp(a.loads.data(), b.loads.data(), a.loads.size() * sizeof(GrainLoad)), 0);
+}
+
+// Cells of each kind in a state (to show a scene exercises what it is meant to).
+int count(const State& s, Cell c) {
+  return int(std::count(s.flag.begin(), s.flag.end(), c));
+}
+
+// A free-surface Bingham dam break with TRT and two moving grains, closed in x and z (the
+// closed x face with the row ends outside a vector: nx = 41), on one and on two threads (the
+// grid is above kParallelMin). The collapse converts cells both ways and makes droplets.
+TEST(lbm_InPlace, DamBreakWithGrainsEqualsTwoArraySteps) {
+  ModelSpec spec = lattice_spec(0.6, {0, 0, -2e-4});
+  spec.collision = Collision::kTrt;
+  spec.fluid.rheology = RheologyKind::kBingham;
+  spec.fluid.yield_stress = 1e-4;
+  spec.tau_max = 1.5;  // low, so that the clamp acts (its counts are compared too)
+  const LatticeModel m = make_lattice_model(spec);
+  const State init = dam_break_state(m, 41, 16, 32, 13, 22);
+  ASSERT_GE(init.grid.cells(), kParallelMin);
+  const GrainState grains[2] = {{1, 2.5, {6, 8, 6}, {0.01, 0, 0}, {}},
+                                {2, 2.0, {8, 5, 12}, {0, 0, -0.01}, {0.01, 0, 0}}};
+  for (int t = 1; t <= 2; ++t) {
+    omp_set_num_threads(t);
+    const Outcome a = run(init, spec, grains, 60, true), b = run(init, spec, grains, 60, false);
+    expect_same(a, b);
+    EXPECT_GT(count(a.state, Cell::kInterface), 100);
+    EXPECT_GT(a.state.clamp_high + a.state.clamp_low, 0u);
+  }
+  omp_set_num_threads(2);
+}
+
+// Liquid running down a tilted closed channel into outflow cells at its end (the zero-gradient
+// values are among the snapshot's), with a free surface, BGK, Newtonian.
+TEST(lbm_InPlace, FreeSurfaceOutflowEqualsTwoArraySteps) {
+  const ModelSpec spec = lattice_spec(0.55, {3e-4, 0, -3e-4});
+  const LatticeModel m = make_lattice_model(spec);
+  State init(make_grid(37, 7, 12, false, true, false));
+  mark_outflow(init, box_region({35, -1, -1}, {38, 8, 13}));
+  fill_region(init, box_region({18, -1, 0}, {35, 8, 8}));
+  finalize_fluid(init, m, true);
+  const Outcome a = run(init, spec, {}, 80, true), b = run(init, spec, {}, 80, false);
+  expect_same(a, b);
+  EXPECT_GT(a.state.outflow_mass, 1.0);
+}
+
+// No free surface: a periodic-x duct with an obstacle and a moving lid, Herschel-Bulkley
+// (every cell takes the one-by-one scalar collision) and Bingham with TRT (the vector path),
+// with a grain, run for an odd number of steps (the last one two-array).
+TEST(lbm_InPlace, WallsMovingLidAndRheologiesEqualTwoArraySteps) {
+  for (RheologyKind kind : {RheologyKind::kHerschelBulkley, RheologyKind::kBingham}) {
+    ModelSpec spec = lattice_spec(0.6, {2e-5, 0, -1e-5});
+    spec.collision = Collision::kTrt;
+    spec.fluid.rheology = kind;
+    spec.fluid.yield_stress = 2e-5;
+    spec.fluid.consistency = 0.05;
+    spec.fluid.flow_index = 0.7;
+    spec.tau_max = 3.0;
+    spec.grain_tau = 1.0;
+    const LatticeModel m = make_lattice_model(spec);
+    State init(make_grid(21, 8, 9, true, false, false));
+    mark_walls(init, cylinder_region({0, 4, 4.5}, {1, 0, 0}, 2.0));
+    mark_walls(init, box_region({-1, -1, 8}, {22, 9, 10}), {0.05, 0.0, 0.0});
+    fill_region(init, [](const Vec3&) { return true; });
+    finalize_fluid(init, m, false);
+    perturb(init);
+    const GrainState grain{7, 1.6, {5.0, 6.0, 2.5}, {0.01, 0, 0}, {0, 0.005, 0}};
+    const int ns = 13;
+    const Outcome a = run(init, spec, std::span(&grain, 1), ns, true);
+    const Outcome b = run(init, spec, std::span(&grain, 1), ns, false);
+    expect_same(a, b);
+  }
+}
+
+// Small grids, where rows are shorter than a vector, periodic axes wrap onto a cell's own
+// neighbours and every cell is near a face: dam breaks on every combination of periodic and
+// closed x and y.
+TEST(lbm_InPlace, SmallGridsEqualTwoArraySteps) {
+  const ModelSpec spec = lattice_spec(0.7, {1e-4, 0, -3e-4});
+  const LatticeModel m = make_lattice_model(spec);
+  for (int nx : {1, 2, 3, 9, 17})
+    for (int per = 0; per < 4; ++per) {
+      State init(make_grid(nx, 3 + nx % 3, 10, per & 1, per & 2, false));
+      fill_region(init, box_region({-1, -1, 0}, {0.6 * nx + 0.5, 9, 6}));
+      finalize_fluid(init, m, true);
+      perturb(init);
+      const Outcome a = run(init, spec, {}, 30, true), b = run(init, spec, {}, 30, false);
+      SCOPED_TRACE(testing::Message() << "nx " << nx << " periodic " << per);
+      expect_same(a, b);
+    }
+}
+
+// A liquid cell next to a gas cell (a state convert_cells never leaves) keeps the two-array
+// sweep: in place, its own values would be read after a neighbour overwrote them.
+TEST(lbm_InPlace, LiquidTouchingGasKeepsTheTwoArraySweep) {
+  const ModelSpec spec = lattice_spec(0.7);
+  const LatticeModel m = make_lattice_model(spec);
+  State s(make_grid(8, 8, 8, false, false, false));
+  fill_region(s, box_region({0, 0, 0}, {8, 8, 4}));
+  finalize_fluid(s, m, false);
+  EXPECT_TRUE(Solver(s, spec).in_place());
+  for (std::size_t i = 0; i < s.flag.size(); ++i)
+    if (s.flag[i] == Cell::kInterface) s.flag[i] = Cell::kLiquid;
+  EXPECT_FALSE(Solver(s, spec).in_place());
+}
+
+}  // namespace
+}  // namespace dfb::lbm::test
