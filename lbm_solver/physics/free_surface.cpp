@@ -170,6 +170,7 @@ void merge_droplets(State& s, std::vector<double>& other, std::vector<double>& r
         double feq[kQ];
         equilibrium(rho[c], u, feq);
         for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, c)] = feq[q];
+        sc.changed.push_back(c);
         ++cnt.droplet_cells_stopped;
       }
     }
@@ -193,6 +194,7 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
   fresh.clear();
   sc.added.clear();  // cells that become interface cells (fresh ones, liquid next to new gas)
   sc.gone.clear();   // cells that become gas
+  sc.changed.clear();
   collect_interface(s, sc.interface);
   for (const Site& c : sc.interface) {
     const std::size_t i = c.idx;
@@ -236,6 +238,7 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
     double feq[kQ];
     equilibrium(r, u, feq);
     for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, i)] = feq[q];
+    sc.changed.push_back(i);
     s.flag[i] = Cell::kInterface;
     s.mass[i] = 0.0;
     rho[i] = r;
@@ -287,10 +290,12 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
       });
       const double share = excess / double(liq.size() + 1);
       for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, i)] += kW[q] * share;
+      sc.changed.push_back(i);
       rho[i] += share;
       s.mass[i] = rho[i];
       for (std::size_t nb : liq) {
         for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, nb)] += kW[q] * share;
+        sc.changed.push_back(nb);
         rho[nb] += share;
         s.mass[nb] += share;
       }

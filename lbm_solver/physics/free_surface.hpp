@@ -42,7 +42,8 @@ struct ConversionScratch {
   };
   std::vector<std::uint8_t> mark;  // per cell, all zero between calls
   std::vector<Site> interface, added, visit;
-  std::vector<std::size_t> gone;  // cells that became gas
+  std::vector<std::size_t> gone;     // cells that became gas
+  std::vector<std::size_t> changed;  // fluid cells whose distributions were changed
   std::vector<std::size_t> to_liquid, to_gas, fresh, seen, cluster, liquid;
 };
 

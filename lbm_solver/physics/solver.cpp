@@ -55,16 +55,19 @@ void Solver::check_surface() {
         if (outflow) near_outflow_.push_back(i);
       }
   snap_of_cell_.assign(in_place_ok_ ? g.cells() : 0, -1);
+  snap_cells_.clear();
+  carry_ = false;
 }
 
 void Solver::take_snapshot(bool pushed) {
-  // Interface cells in index order, eight flags at a time (interface is the only flag 2), then
-  // the fluid cells next to outflow cells that are not interface cells.
+  // The cells: interface cells in index order, eight flags at a time (interface is the only
+  // flag 2), then the liquid cells next to outflow cells.
   const Grid& g = state_.grid;
   const Cell* fl = state_.flag.data();
   const std::size_t n = g.cells();
   constexpr std::uint64_t kOnes = 0x0101010101010101ULL, kHigh = 0x8080808080808080ULL;
-  snap_cells_.clear();
+  std::vector<std::size_t>& cells = snap_scratch_;
+  cells.clear();
   std::size_t i = 0;
   if (features_.free_surface) {
     for (; i + 8 <= n; i += 8) {
@@ -73,54 +76,47 @@ void Solver::take_snapshot(bool pushed) {
       const std::uint64_t t = w ^ (2 * kOnes);  // zero bytes where the flag is 2
       if (((t - kOnes) & ~t & kHigh) == 0) continue;
       for (std::size_t k = i; k < i + 8; ++k)
-        if (fl[k] == Cell::kInterface) snap_cells_.push_back(k);
+        if (fl[k] == Cell::kInterface) cells.push_back(k);
     }
     for (; i < n; ++i)
-      if (fl[i] == Cell::kInterface) snap_cells_.push_back(i);
+      if (fl[i] == Cell::kInterface) cells.push_back(i);
   }
   for (std::size_t c : near_outflow_)
-    if (fl[c] == Cell::kLiquid) snap_cells_.push_back(c);
-  const std::size_t count = snap_cells_.size(), fs = g.stride();
+    if (fl[c] == Cell::kLiquid) cells.push_back(c);
+  // Most of them had a snapshot in the last step, which kept their new values (snap_next_):
+  // those the conversions did not change are copied from there. The others (new interface
+  // cells) are gathered from the distributions.
+  if (carry_ && features_.free_surface)
+    for (std::size_t c : conversion_.changed) snap_of_cell_[c] = -1;
+  const std::size_t count = cells.size(), old_count = snap_cells_.size();
+  snap_old_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) snap_old_[k] = carry_ ? snap_of_cell_[cells[k]] : -1;
+  for (std::size_t c : snap_cells_) snap_of_cell_[c] = -1;
+  snap_cells_.swap(cells);
   snap_.resize(count * kQ);
-  // Direction by direction: the cells of a row are neighbours, so each direction's values are
-  // read as a few sequential runs (cell by cell the 19 arrays made the snapshot latency-bound:
-  // 12 % of a dam-break step), and the cells of a flow front, one per row, are prefetched so
-  // that their misses overlap. Away from the grid faces the pushed layout is a fixed offset per
-  // direction; on a face the neighbour comes from the axis tables (periodic or none).
-  snap_xyz_.resize(count);
+  snap_gather_.clear();
   for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t c = snap_cells_[k];
-    snap_of_cell_[c] = std::int32_t(k);
-    const std::size_t yz = c / std::size_t(g.nx);
-    std::array<int, 4>& p = snap_xyz_[k];
-    p = {int(c % std::size_t(g.nx)), int(yz % std::size_t(g.ny)), int(yz / std::size_t(g.ny)), 0};
-    p[3] = p[0] == 0 || p[0] + 1 == g.nx || p[1] == 0 || p[1] + 1 == g.ny || p[2] == 0 ||
-           p[2] + 1 == g.nz;
+    snap_of_cell_[snap_cells_[k]] = std::int32_t(k);
+    if (snap_old_[k] < 0) snap_gather_.push_back(k);
   }
-  const double* f = state_.f.data();
-  const int* ax[3] = {axis_[0].data(), axis_[1].data(), axis_[2].data()};
-  const int dims[3] = {g.nx, g.ny, g.nz};
   for (int q = 0; q < kQ; ++q) {
-    const std::ptrdiff_t off =
-        pushed ? std::ptrdiff_t(opposite(q) * fs) + kC[q][0] +
-                     std::ptrdiff_t(g.nx) * (kC[q][1] + std::ptrdiff_t(g.ny) * kC[q][2])
-               : std::ptrdiff_t(q * fs);
-    auto at = [&](std::size_t k) {  // f_index(g, pushed, q, snap_cells_[k])
-      const std::size_t c = snap_cells_[k];
-      const std::array<int, 4>& p = snap_xyz_[k];
-      if (!pushed || !p[3]) return std::size_t(std::ptrdiff_t(c) + off);
-      int nb[3];
-      for (int a = 0; a < 3; ++a) {
-        nb[a] = ax[a][std::size_t(1 + kC[q][a]) * dims[a] + p[a]];
-        if (nb[a] < 0) return q * fs + c;  // beyond a closed face: the cell's own slot
-      }
-      return opposite(q) * fs + g.index(nb[0], nb[1], nb[2]);
-    };
     double* out = snap_.data() + std::size_t(q) * count;
-    constexpr std::size_t kAhead = 16;
-    for (std::size_t k = 0; k < count; ++k) {
-      if (k + kAhead < count) __builtin_prefetch(f + at(k + kAhead));
-      out[k] = f[at(k)];
+    const double* kept = snap_next_.data() + std::size_t(q) * old_count;
+    for (std::size_t k = 0; k < count; ++k)
+      if (snap_old_[k] >= 0) out[k] = kept[snap_old_[k]];
+  }
+  snap_next_.resize(count * kQ);
+  // Gathered direction by direction (cell by cell, the 19 arrays made it latency-bound), the
+  // cells prefetched ahead so that their misses overlap.
+  const double* f = state_.f.data();
+  for (int q = 0; q < kQ; ++q) {
+    double* out = snap_.data() + std::size_t(q) * count;
+    auto at = [&](std::size_t k) { return f_index(g, pushed, q, snap_cells_[k]); };
+    constexpr std::size_t kAhead = 8;
+    const std::size_t m = snap_gather_.size();
+    for (std::size_t j = 0; j < m; ++j) {
+      if (j + kAhead < m) __builtin_prefetch(f + at(snap_gather_[j + kAhead]));
+      out[snap_gather_[j]] = f[at(snap_gather_[j])];
     }
   }
 }
@@ -245,6 +241,7 @@ void Solver::step(SweepMode mode) {
   in.snap_of_cell = snap_of_cell_.data();
   in.snap = snap_.data();
   in.snap_count = snap_cells_.size();
+  in.snap_next = snap_next_.data();
   in.flag = state_.flag.data();
   in.wall_tag = state_.wall_tag.data();
   in.wall_velocity = state_.wall_velocity.data();
@@ -257,11 +254,8 @@ void Solver::step(SweepMode mode) {
   in.row_outflow = row_outflow_.data();
   for (int a = 0; a < 3; ++a) in.axis[a] = &axis_[a];
   sweep_general(in, features_);
-  if (in_place) {
-    for (std::size_t c : snap_cells_) snap_of_cell_[c] = -1;
-  } else {
-    state_.f.swap(other_);
-  }
+  carry_ = in_place;  // snap_next_ holds the new values of the snapshot cells
+  if (!in_place) state_.f.swap(other_);
   for (double r : row_outflow_) state_.outflow_mass += r;
   state_.clamp_low += in.clamp_low;
   state_.clamp_high += in.clamp_high;

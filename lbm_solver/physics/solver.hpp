@@ -4,7 +4,6 @@
 // No I/O, no clock: a driver calls set_grains() at a window start, advance(steps), then reads
 // window_loads() and diagnostics().
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -77,9 +76,13 @@ class Solver {
   // fluid cells next to outflow cells), per cell the snapshot index or -1, and the values.
   std::vector<std::size_t> near_outflow_, snap_cells_;
   std::vector<std::int32_t> snap_of_cell_;
-  std::vector<double> snap_;                  // snap_[q * count + k]
-  std::vector<std::array<int, 4>> snap_xyz_;  // per snapshot cell: x, y, z, on a grid face
-  bool map_valid_ = false;                    // map_ was built for grains_' radii and positions
+  std::vector<double> snap_;  // snap_[q * count + k]
+  // snap_next_: the cells' post-collision values from the last in-place sweep (valid if carry_).
+  std::vector<double> snap_next_;
+  std::vector<std::int32_t> snap_old_;
+  std::vector<std::size_t> snap_scratch_, snap_gather_;
+  bool carry_ = false;
+  bool map_valid_ = false;  // map_ was built for grains_' radii and positions
   std::vector<double> other_, rho_, row_outflow_;
   std::vector<int> axis_[3];
   ConversionScratch conversion_;

@@ -46,6 +46,7 @@ struct Batch {
   std::size_t out[kQ][kLanes];  // kPush only: where each post-collision value goes
   double dm[kLanes];
   std::int32_t slot[kLanes];
+  std::int32_t snap[kLanes];  // in place: the cell's snapshot index or -1
   bool interface[kLanes];
   int count = 0;
 };
@@ -153,7 +154,8 @@ void sweep_impl(SweepInput& in) {
     return std::size_t(opposite(q)) * fs + pushrow[q] + std::size_t(px);
   };
   auto pull = [&](int x, std::size_t idx, bool interface, const std::size_t* rowbase,
-                  const std::size_t* pushrow, double* f, int step, double& outflow) {
+                  const std::size_t* pushrow, double* f, int step, double& outflow,
+                  std::int32_t& snap_k) {
     // The cell's own post-collision distributions of the previous step (fo). Two arrays: all
     // loaded. In place: from the snapshot taken before the sweep if the cell has one (interface
     // cells and cells next to outflow cells: the neighbours that share those values overwrite
@@ -165,8 +167,9 @@ void sweep_impl(SweepInput& in) {
     const double* fo = fo_buf;
     // In place: the snapshot, looked up only where it is needed (the per-cell index is a cache
     // miss, 11 % of the one-by-one path when looked up for every cell).
+    snap_k = -1;
     auto from_snapshot = [&] {
-      const std::int32_t k = in.snap_of_cell[idx];
+      const std::int32_t k = snap_k = in.snap_of_cell[idx];
       if (k < 0) return;
       for (int q = 0; q < kQ; ++q) fo_buf[q] = in.snap[std::size_t(q) * in.snap_count + k];
       fo = fo_buf;
@@ -251,10 +254,18 @@ void sweep_impl(SweepInput& in) {
     return dm;
   };
   // tgt (kPush only): where each post-collision value goes.
+  // snap_k >= 0 (in place): the values are also kept for the next step's snapshot.
+  auto keep = [&](std::int32_t snap_k, int q, double v) {
+    if (kAa && snap_k >= 0) in.snap_next[std::size_t(q) * in.snap_count + snap_k] = v;
+  };
   auto collide_scalar = [&](std::size_t idx, const std::size_t* tgt, double* f, double dm,
-                            bool interface, std::uint64_t& n_low, std::uint64_t& n_high) {
+                            bool interface, std::int32_t snap_k, std::uint64_t& n_low,
+                            std::uint64_t& n_high) {
     const double rho = collide_one<kGrains, kRheo, kTrt>(m, in, idx, f, n_low, n_high);
-    for (int q = 0; q < kQ; ++q) fout[kMode == SweepMode::kPush ? tgt[q] : q * fs + idx] = f[q];
+    for (int q = 0; q < kQ; ++q) {
+      fout[kMode == SweepMode::kPush ? tgt[q] : q * fs + idx] = f[q];
+      keep(snap_k, q, f[q]);
+    }
     if (kFs) {
       in.rho_out[idx] = rho;
       in.mass[idx] = interface ? in.mass[idx] + dm : rho;
@@ -276,8 +287,10 @@ void sweep_impl(SweepInput& in) {
     for (int q = 0; q < kQ; ++q) simd::store(b.f[q], f[q]);
     for (int l = 0; l < b.count; ++l) {
       const std::size_t idx = b.idx[l];
-      for (int q = 0; q < kQ; ++q)
+      for (int q = 0; q < kQ; ++q) {
         fout[kMode == SweepMode::kPush ? b.out[q][l] : q * fs + idx] = b.f[q][l];
+        keep(b.snap[l], q, b.f[q][l]);
+      }
       if (kFs) {
         in.rho_out[idx] = rho[l];
         in.mass[idx] = b.interface[l] ? in.mass[idx] + b.dm[l] : rho[l];
@@ -374,7 +387,9 @@ void sweep_impl(SweepInput& in) {
             // The lines of the next row, for reading and for writing: rows are short (the
             // fluid part of a row is often a few vectors), so the hardware prefetcher never
             // ramps up on the 38 streams (measured +40 % on the dam break, docs/lbm.md).
-            __builtin_prefetch(fin + boff[q] + x + nx, 0, 3);
+            // (kLocal: the same 19 lines for reading and writing, prefetched once.)
+            if constexpr (kMode != SweepMode::kLocal)
+              __builtin_prefetch(fin + boff[q] + x + nx, 0, 3);
             __builtin_prefetch(dst[q] + x + nx, 1, 3);
           });
           // At a closed x face (only then can a vector start at 0 or end at nx): the
@@ -450,6 +465,8 @@ void sweep_impl(SweepInput& in) {
               if (rowbase[Q] != kNoRow) __builtin_prefetch(in.fill + rowbase[Q] + x + nx, 0, 3);
             }
           });
+          // In place, the snapshot index (looked up for interface cells, often missed).
+          if constexpr (kAa) __builtin_prefetch(in.snap_of_cell + idx + nx, 0, 3);
           if (vector_ok) {
             const int l = batch.count;
             batch.idx[l] = idx;
@@ -457,16 +474,17 @@ void sweep_impl(SweepInput& in) {
             if constexpr (kGrains) batch.slot[l] = in.grain_slot[idx];
             if constexpr (kMode == SweepMode::kPush)
               for (int q = 0; q < kQ; ++q) batch.out[q][l] = push_target(q, x, idx, pushrow);
-            batch.dm[l] =
-                pull(x, idx, interface, rowbase, pushrow, &batch.f[0][l], kLanes, outflow);
+            batch.dm[l] = pull(x, idx, interface, rowbase, pushrow, &batch.f[0][l], kLanes, outflow,
+                               batch.snap[l]);
             if (++batch.count == kLanes) flush(batch, low, high);
           } else {
             double f[kQ];
             std::size_t tgt[kQ];
             if constexpr (kMode == SweepMode::kPush)
               for (int q = 0; q < kQ; ++q) tgt[q] = push_target(q, x, idx, pushrow);
-            const double dm = pull(x, idx, interface, rowbase, pushrow, f, 1, outflow);
-            collide_scalar(idx, tgt, f, dm, interface, low, high);
+            std::int32_t snap_k;
+            const double dm = pull(x, idx, interface, rowbase, pushrow, f, 1, outflow, snap_k);
+            collide_scalar(idx, tgt, f, dm, interface, snap_k, low, high);
           }
         };
         for (int x = xlo; x < xhi;) {

@@ -63,6 +63,9 @@ struct SweepInput {
   const std::int32_t* snap_of_cell = nullptr;
   const double* snap = nullptr;
   std::size_t snap_count = 0;
+  // Out (in place): snap_next[q * snap_count + k] receives the post-collision f_q of the cell
+  // with snapshot index k (the next step's snapshot of the cells that keep one).
+  double* snap_next = nullptr;
   // Optional neighbour tables from make_axis_tables() (built per call when null).
   const std::vector<int>* axis[3] = {nullptr, nullptr, nullptr};
   std::uint64_t clamp_low = 0, clamp_high = 0;  // out: counts this sweep
