@@ -15,6 +15,7 @@ add_library(
   physics/sweep_box.cpp
   physics/sweep_box_aa.cpp
   physics/sweep_general.cpp
+  physics/collide_cell.cpp
   physics/units.cpp
   physics/validate.cpp)
 target_include_directories(dfb_lbm_physics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #pragma once
-// Bulk mask of one row for sweep_general: bm[x] = 1 where the cell is liquid and every one of
+// Row helpers of sweep_general. fluid_extent: where a row's liquid and interface cells lie.
+// Bulk mask of one row: bm[x] = 1 where the cell is liquid and every one of
 // its 18 source cells (frow[q][x - c_qx], q = 1..18) is liquid or interface, else 0.
 // Eight cells per 64-bit word: the fluid part of a free-surface row is often shorter than one
 // vector register of flags, so a vectorized byte loop ran its scalar tail (a fifth of the dam
@@ -19,6 +20,27 @@
 #include "lbm_solver/physics/state.hpp"
 
 namespace dfb::lbm {
+
+inline bool is_fluid(Cell c) {
+  return c == Cell::kLiquid || c == Cell::kInterface;
+}
+
+// [lo, hi): the liquid and interface cells of a row lie inside (lo == hi: none). Eight flags at
+// a time: liquid (1) and interface (2) are the only flags whose two low bits differ.
+inline void fluid_extent(const Cell* row, int nx, int& lo, int& hi) {
+  auto word_has_fluid = [&](int x) {
+    std::uint64_t w;
+    std::memcpy(&w, row + x, 8);
+    return ((w ^ (w >> 1)) & 0x0101010101010101ULL) != 0;
+  };
+  lo = 0;
+  while (lo + 8 <= nx && !word_has_fluid(lo)) lo += 8;
+  while (lo < nx && !is_fluid(row[lo])) ++lo;
+  hi = nx;
+  if (lo == nx) return;
+  while (hi - 8 >= lo && !word_has_fluid(hi - 8)) hi -= 8;
+  while (!is_fluid(row[hi - 1])) --hi;
+}
 
 inline void bulk_mask(const Cell* self, const Cell* const* frow, int v0, int v1, std::uint8_t* bm) {
   constexpr std::uint64_t kOnes = 0x0101010101010101ULL;

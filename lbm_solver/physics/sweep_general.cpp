@@ -7,34 +7,13 @@
 
 #include "lbm_solver/physics/bulk_lanes.hpp"
 #include "lbm_solver/physics/bulk_mask.hpp"
-#include "lbm_solver/physics/rheology.hpp"
+#include "lbm_solver/physics/collide_cell.hpp"
 
 namespace dfb::lbm {
 
 namespace {
 
 using simd::kLanes;
-
-inline bool is_fluid(Cell c) {
-  return c == Cell::kLiquid || c == Cell::kInterface;
-}
-
-// [lo, hi): the liquid and interface cells of a row lie inside (lo == hi: none). Eight flags at
-// a time: liquid (1) and interface (2) are the only flags whose two low bits differ.
-inline void fluid_extent(const Cell* row, int nx, int& lo, int& hi) {
-  auto word_has_fluid = [&](int x) {
-    std::uint64_t w;
-    std::memcpy(&w, row + x, 8);
-    return ((w ^ (w >> 1)) & 0x0101010101010101ULL) != 0;
-  };
-  lo = 0;
-  while (lo + 8 <= nx && !word_has_fluid(lo)) lo += 8;
-  while (lo < nx && !is_fluid(row[lo])) ++lo;
-  hi = nx;
-  if (lo == nx) return;
-  while (hi - 8 >= lo && !word_has_fluid(hi - 8)) hi -= 8;
-  while (!is_fluid(row[hi - 1])) --hi;
-}
 
 // Non-bulk cells (interface cells, cells next to walls, gas or outflow, the x ends, runs shorter
 // than a vector) are pulled one by one into a batch and collided kLanes at a time by the same
@@ -50,59 +29,6 @@ struct Batch {
   bool interface[kLanes];
   int count = 0;
 };
-
-// Scalar collision of one pulled cell (any rheology; Herschel-Bulkley takes this path): f in,
-// post-collision f out, returns the density. One out-of-line instance per physics, shared by
-// the three sweep modes, so that they compute the same bits (inlined into each mode, the
-// compiler contracted multiply-adds differently: differences of 1e-18 after a few steps).
-template <bool kGrains, bool kRheo, bool kTrt>
-[[gnu::noinline]] double collide_one(const LatticeModel& m, SweepInput& in, std::size_t idx,
-                                     double* f, std::uint64_t& n_low, std::uint64_t& n_high) {
-  double rho, j[3];
-  moments(f, rho, j);
-  double F[3] = {rho * m.g[0], rho * m.g[1], rho * m.g[2]};
-  double tau = m.tau0;
-  bool in_grain = false;
-  if constexpr (kGrains) {
-    const std::int32_t s = in.grain_slot[idx];
-    if (s >= 0) {
-      // p = rho (u_g - u_f): relaxes the fluid towards the grain (docs/lbm.md, IBM sign).
-      const Vec3 ug = in.slot_velocity[s];
-      const double p[3] = {rho * ug.x - (j[0] + 0.5 * F[0]), rho * ug.y - (j[1] + 0.5 * F[1]),
-                           rho * ug.z - (j[2] + 0.5 * F[2])};
-      in.slot_force[s] = {p[0], p[1], p[2]};
-      F[0] += p[0];
-      F[1] += p[1];
-      F[2] += p[2];
-      tau = m.grain_tau;
-      in_grain = true;
-    }
-  }
-  const double u[3] = {(j[0] + 0.5 * F[0]) / rho, (j[1] + 0.5 * F[1]) / rho,
-                       (j[2] + 0.5 * F[2]) / rho};
-  double feq[kQ], s[kQ];
-  equilibrium(rho, u, feq);
-  if constexpr (kRheo) {
-    if (!in_grain) {
-      tau = rheology_tau(m.rheology, strain_flux(f, feq, u, F), rho);
-      if (tau < m.tau_min) {
-        tau = m.tau_min;
-        ++n_low;
-      } else if (tau > m.tau_max) {
-        tau = m.tau_max;
-        ++n_high;
-      }
-    }
-  }
-  guo_source(u, F, s);
-  const double omega = 1.0 / tau;
-  if constexpr (kTrt) {
-    relax_trt(f, feq, s, omega, trt_omega_minus(omega, m.trt_magic));
-  } else {
-    relax_bgk(f, feq, s, omega);
-  }
-  return rho;
-}
 
 template <SweepMode kMode, bool kFs, bool kGrains, bool kRheo, bool kTrt>
 void sweep_impl(SweepInput& in) {
@@ -261,7 +187,7 @@ void sweep_impl(SweepInput& in) {
   auto collide_scalar = [&](std::size_t idx, const std::size_t* tgt, double* f, double dm,
                             bool interface, std::int32_t snap_k, std::uint64_t& n_low,
                             std::uint64_t& n_high) {
-    const double rho = collide_one<kGrains, kRheo, kTrt>(m, in, idx, f, n_low, n_high);
+    const double rho = collide_cell<kGrains, kRheo, kTrt>(m, in, idx, f, n_low, n_high);
     for (int q = 0; q < kQ; ++q) {
       fout[kMode == SweepMode::kPush ? tgt[q] : q * fs + idx] = f[q];
       keep(snap_k, q, f[q]);

@@ -135,6 +135,24 @@ TEST(lbm_InPlace, SmallGridsEqualTwoArraySteps) {
     }
 }
 
+// A droplet in the air (eight interface cells, no other interface cell within two cells) is
+// brought to rest by convert_cells at every step: its distributions change between the sweeps,
+// so the in-place solver may not reuse the values it kept from the sweep for its snapshot.
+TEST(lbm_InPlace, DropletBroughtToRestEqualsTwoArraySteps) {
+  const ModelSpec spec = lattice_spec(0.6, {0, 0, -2e-4});
+  const LatticeModel m = make_lattice_model(spec);
+  State init(make_grid(20, 12, 20, false, false, false));
+  fill_region(init, box_region({-1, -1, 0}, {21, 13, 5}));
+  fill_region(init, box_region({9, 5, 14}, {11, 7, 16}));
+  finalize_fluid(init, m, true);
+  perturb(init);
+  const std::size_t drop = init.grid.index(9, 5, 14);
+  ASSERT_EQ(init.flag[drop], Cell::kInterface);
+  const Outcome a = run(init, spec, {}, 40, true), b = run(init, spec, {}, 40, false);
+  expect_same(a, b);
+  EXPECT_EQ(a.state.flag[drop], Cell::kInterface);  // still there, held at rest
+}
+
 // A liquid cell next to a gas cell (a state convert_cells never leaves) keeps the two-array
 // sweep: in place, its own values would be read after a neighbour overwrote them.
 TEST(lbm_InPlace, LiquidTouchingGasKeepsTheTwoArraySweep) {
