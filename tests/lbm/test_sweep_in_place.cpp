@@ -43,7 +43,9 @@ void expect_same(const Outcome& a, const Outcome& b) {
   EXPECT_TRUE(same_bits(a.state.flag, b.state.flag));
   EXPECT_TRUE(same_state(a.state, b.state));
   ASSERT_EQ(a.loads.size(), b.loads.size());
-  EXPECT_EQ(std::memcmp(a.loads.data(), b.loads.data(), a.loads.size() * sizeof(GrainLoad)), 0);
+  if (!a.loads.empty()) {
+    EXPECT_EQ(std::memcmp(a.loads.data(), b.loads.data(), a.loads.size() * sizeof(GrainLoad)), 0);
+  }
 }
 
 // Cells of each kind in a state (to show a scene exercises what it is meant to).
