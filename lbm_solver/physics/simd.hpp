@@ -38,6 +38,17 @@ inline DFB_LBM_INLINE V load(const double* p) {
 inline DFB_LBM_INLINE void store(double* p, V v) {
   std::memcpy(p, &v, sizeof v);
 }
+// Loads lanes [from, to) from p[from, to) and zeroes the others (which are not read).
+inline DFB_LBM_INLINE V load_lanes(const double* p, int from, int to) {
+#if defined(__AVX512F__)
+  const unsigned m = (0xFFu << from) & (0xFFu >> (8 - to));
+  return reinterpret_cast<V>(_mm512_maskz_loadu_pd(__mmask8(m), p));
+#else
+  V v = V{} + 0.0;
+  for (int l = from; l < to; ++l) v[l] = p[l];
+  return v;
+#endif
+}
 // Stores lanes [from, to) of v to p[from, to) and leaves the others untouched.
 inline DFB_LBM_INLINE void store_lanes(double* p, V v, int from, int to) {
 #if defined(__AVX512F__)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "lbm_solver/physics/free_surface.hpp"
 #include "lbm_solver/physics/sweep_box.hpp"
@@ -86,7 +87,9 @@ void Solver::take_snapshot(bool pushed) {
   // Most of them had a snapshot in the last step, which kept their new values (snap_next_):
   // those the conversions did not change are copied from there. The others (new interface
   // cells) are gathered from the distributions.
-  if (carry_ && features_.free_surface)
+  // (Also when the scene has no free surface any more: the last conversions may have changed
+  // cells next to outflow cells. Entries of an older call only cost a gather.)
+  if (carry_)
     for (std::size_t c : conversion_.changed) snap_of_cell_[c] = -1;
   const std::size_t count = cells.size(), old_count = snap_cells_.size();
   snap_old_.resize(count);
@@ -254,6 +257,11 @@ void Solver::step(SweepMode mode) {
   in.row_outflow = row_outflow_.data();
   for (int a = 0; a < 3; ++a) in.axis[a] = &axis_[a];
   sweep_general(in, features_);
+  if (in.in_place_violations > 0)
+    throw std::logic_error("LBM: " + std::to_string(in.in_place_violations) +
+                           " liquid cells touch gas cells at step " + std::to_string(state_.step) +
+                           "; the in-place sweep requires interface cells between them "
+                           "(internal error of the free-surface conversions)");
   carry_ = in_place;  // snap_next_ holds the new values of the snapshot cells
   if (!in_place) state_.f.swap(other_);
   for (double r : row_outflow_) state_.outflow_mass += r;

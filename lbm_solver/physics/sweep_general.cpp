@@ -161,7 +161,11 @@ void sweep_impl(SweepInput& in) {
     }
     if (kFs && any_gas) {
       // Gas side: f_q = feq_q(rho_G, u) + feq_opp(rho_G, u) - f_opp(x), u the cell's velocity.
-      if (fo == nullptr) {  // in place, a cell without snapshot (not an interface cell)
+      if (fo == nullptr) {
+        // In place, a cell without snapshot: a liquid cell touching gas, which the in-place
+        // sweep excludes (its neighbours may have overwritten these values): counted, and the
+        // solver stops with an error.
+        __atomic_fetch_add(&in.in_place_violations, std::uint64_t(1), __ATOMIC_RELAXED);
         for (int q = 0; q < kQ; ++q) fo_buf[q] = fin[own_at(q)];
         fo = fo_buf;
       }
@@ -309,7 +313,17 @@ void sweep_impl(SweepInput& in) {
         auto lanes = [&](int x, int from) DFB_LBM_INLINE {
           simd::V f[kQ];
           static_for<kQ>([&](auto q) DFB_LBM_INLINE {
-            f[q] = simd::load(fin + boff[q] + x);
+            constexpr int Q = decltype(q)::value;
+            // Under kPush a vector at a closed x face does not read the lane beyond it (a slot
+            // of the neighbouring row's end cell, which that cell rewrites in the same sweep);
+            // the lane is set below.
+            if (kMode == SweepMode::kPush && kC[Q][0] == 1 && x == 0) {
+              f[q] = simd::load_lanes(fin + boff[q] + x, 1, kLanes);
+            } else if (kMode == SweepMode::kPush && kC[Q][0] == -1 && x + kLanes == nx) {
+              f[q] = simd::load_lanes(fin + boff[q] + x, 0, kLanes - 1);
+            } else {
+              f[q] = simd::load(fin + boff[q] + x);
+            }
             // The lines of the next row, for reading and for writing: rows are short (the
             // fluid part of a row is often a few vectors), so the hardware prefetcher never
             // ramps up on the 38 streams (measured +40 % on the dam break, docs/lbm.md).

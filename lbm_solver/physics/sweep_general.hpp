@@ -66,6 +66,7 @@ struct SweepInput {
   // Out (in place): snap_next[q * snap_count + k] receives the post-collision f_q of the cell
   // with snapshot index k (the next step's snapshot of the cells that keep one).
   double* snap_next = nullptr;
+  std::uint64_t in_place_violations = 0;  // out: in place, liquid cells found touching gas
   // Optional neighbour tables from make_axis_tables() (built per call when null).
   const std::vector<int>* axis[3] = {nullptr, nullptr, nullptr};
   std::uint64_t clamp_low = 0, clamp_high = 0;  // out: counts this sweep

@@ -155,6 +155,50 @@ TEST(lbm_InPlace, DropletBroughtToRestEqualsTwoArraySteps) {
   EXPECT_EQ(a.state.flag[drop], Cell::kInterface);  // still there, held at rest
 }
 
+// The debris-flow case: a free surface in a half-pipe channel (wall cells along the fluid,
+// new interface and gas cells next to walls) running into outflow cells, with a moving grain,
+// above kParallelMin, on one and two threads. The in-place run is cut into advance() calls of
+// 2, 1, 3, 2, ... steps (so two-array steps fall between the pairs), gets new grains between
+// calls and is restored from its own state once; the other run takes every step alone with the
+// same grains at the same steps.
+TEST(lbm_InPlace, ChannelWithWallsOutflowGrainsAndCallSplitsEqualsTwoArraySteps) {
+  ModelSpec spec = lattice_spec(0.58, {3e-4, 0, -4e-4});
+  spec.collision = Collision::kTrt;
+  spec.fluid.rheology = RheologyKind::kBingham;
+  spec.fluid.yield_stress = 2e-5;
+  const LatticeModel m = make_lattice_model(spec);
+  State init(make_grid(60, 16, 20, false, false, false));
+  mark_half_pipe(init, 8.0, 8.0, 7.0);
+  mark_outflow(init, box_region({58, -1, -1}, {61, 17, 21}));
+  fill_region(init, box_region({25, -1, -1}, {58, 17, 12}));  // up to the outflow cells
+  finalize_fluid(init, m, true);
+  ASSERT_GE(init.grid.cells(), kParallelMin);
+  ASSERT_GT(count(init, Cell::kWall), 1000);
+  const int splits[] = {2, 1, 3, 2, 2, 1, 4, 2, 3, 2, 2, 1, 2, 4, 2, 2, 3, 2, 2, 2};
+  auto grain_at = [](int k) {
+    return GrainState{3, 1.8, {6.0 + 0.05 * k, 8.0, 3.5}, {0.05, 0, 0}, {0, 0.01, 0}};
+  };
+  for (int t = 1; t <= 2; ++t) {
+    omp_set_num_threads(t);
+    Solver a(init, spec), b(init, spec);
+    ASSERT_TRUE(a.in_place());
+    int k = 0;
+    for (int n : splits) {
+      const GrainState g = grain_at(k);
+      a.set_grains(std::span(&g, 1));
+      b.set_grains(std::span(&g, 1));
+      if (k == 20) a.restore(State(a.state()));
+      a.advance(n);
+      for (int i = 0; i < n; ++i) b.advance(1);
+      k += n;
+    }
+    expect_same({a.state(), a.window_loads()}, {b.state(), b.window_loads()});
+    EXPECT_GT(a.state().outflow_mass, 0.5);
+    EXPECT_GT(count(a.state(), Cell::kInterface), 100);
+  }
+  omp_set_num_threads(2);
+}
+
 // A liquid cell next to a gas cell (a state convert_cells never leaves) keeps the two-array
 // sweep: in place, its own values would be read after a neighbour overwrote them.
 TEST(lbm_InPlace, LiquidTouchingGasKeepsTheTwoArraySweep) {
