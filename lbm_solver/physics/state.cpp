@@ -26,6 +26,18 @@ std::size_t f_index(const Grid& g, bool pushed, int q, std::size_t i) {
   return std::size_t(opposite(q)) * fs + g.index(c[0], c[1], c[2]);
 }
 
+std::vector<int> axis_table(int n, bool periodic) {
+  std::vector<int> t(3 * std::size_t(n));
+  for (int d = -1; d <= 1; ++d) {
+    for (int i = 0; i < n; ++i) {
+      int j = i + d;
+      if (j < 0 || j >= n) j = periodic ? (j + n) % n : -1;
+      t[std::size_t(d + 1) * n + i] = j;
+    }
+  }
+  return t;
+}
+
 namespace {
 const Grid& checked(const Grid& g) {
   validate(g);

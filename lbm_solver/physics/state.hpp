@@ -50,6 +50,10 @@ void validate(const Grid& g);
 // closed face.
 std::size_t f_index(const Grid& g, bool pushed, int q, std::size_t i);
 
+// Neighbour coordinate along one axis of n cells for offset d in {-1,0,1} at entry
+// (d+1)*n + i, or -1 beyond a closed face.
+std::vector<int> axis_table(int n, bool periodic);
+
 struct State {
   Grid grid;
   // Post-collision distributions, structure of arrays: f[q * grid.stride() + index], size

@@ -489,18 +489,6 @@ void dispatch_grains(SweepInput& in, const SweepFeatures& ft) {
 
 }  // namespace
 
-std::vector<int> axis_table(int n, bool periodic) {
-  std::vector<int> t(3 * std::size_t(n));
-  for (int d = -1; d <= 1; ++d) {
-    for (int i = 0; i < n; ++i) {
-      int j = i + d;
-      if (j < 0 || j >= n) j = periodic ? (j + n) % n : -1;
-      t[std::size_t(d + 1) * n + i] = j;
-    }
-  }
-  return t;
-}
-
 void sweep_general(SweepInput& in, const SweepFeatures& features) {
   features.free_surface ? dispatch_grains<true>(in, features)
                         : dispatch_grains<false>(in, features);

@@ -67,15 +67,11 @@ struct SweepInput {
   // with snapshot index k (the next step's snapshot of the cells that keep one).
   double* snap_next = nullptr;
   std::uint64_t in_place_violations = 0;  // out: in place, liquid cells found touching gas
-  // Optional neighbour tables from make_axis_tables() (built per call when null).
+  // Optional neighbour tables from axis_table() (state.hpp; built per call when null).
   const std::vector<int>* axis[3] = {nullptr, nullptr, nullptr};
   std::uint64_t clamp_low = 0, clamp_high = 0;  // out: counts this sweep
 };
 
 void sweep_general(SweepInput& in, const SweepFeatures& features);
-
-// Neighbour coordinate along one axis of n cells for offset d in {-1,0,1} at entry
-// (d+1)*n + i, or -1 beyond a closed face.
-std::vector<int> axis_table(int n, bool periodic);
 
 }  // namespace dfb::lbm
