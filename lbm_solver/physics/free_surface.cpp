@@ -45,30 +45,6 @@ struct Neighbours {
   }
 };
 
-// Every interface cell in index order, with its coordinates, eight flags at a time (interface
-// is the only flag equal to 2).
-void collect_interface(const State& s, std::vector<Site>& out) {
-  const Grid& g = s.grid;
-  constexpr std::uint64_t kOnes = 0x0101010101010101ULL, kHigh = 0x8080808080808080ULL;
-  out.clear();
-  const Cell* fl = s.flag.data();
-  for (int z = 0; z < g.nz; ++z)
-    for (int y = 0; y < g.ny; ++y) {
-      const std::size_t row = g.index(0, y, z);
-      int x = 0;
-      for (; x + 8 <= g.nx; x += 8) {
-        std::uint64_t w;
-        std::memcpy(&w, fl + row + x, 8);
-        const std::uint64_t t = w ^ (2 * kOnes);  // zero bytes where the flag is 2
-        if (((t - kOnes) & ~t & kHigh) == 0) continue;
-        for (int k = x; k < x + 8; ++k)
-          if (fl[row + k] == Cell::kInterface) out.push_back({row + k, k, y, z});
-      }
-      for (; x < g.nx; ++x)
-        if (fl[row + x] == Cell::kInterface) out.push_back({row + x, x, y, z});
-    }
-}
-
 // Cells within `r` cells of idx along every axis (a (2r+1)^3 box without idx), honouring
 // periodicity; in z, y, x order, so callers are deterministic.
 template <class Fn>
@@ -179,6 +155,28 @@ void merge_droplets(State& s, std::vector<double>& other, std::vector<double>& r
 }
 
 }  // namespace
+
+void collect_interface(const State& s, std::vector<ConversionScratch::Site>& out) {
+  const Grid& g = s.grid;
+  constexpr std::uint64_t kOnes = 0x0101010101010101ULL, kHigh = 0x8080808080808080ULL;
+  out.clear();
+  const Cell* fl = s.flag.data();
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y) {
+      const std::size_t row = g.index(0, y, z);
+      int x = 0;
+      for (; x + 8 <= g.nx; x += 8) {
+        std::uint64_t w;
+        std::memcpy(&w, fl + row + x, 8);
+        const std::uint64_t t = w ^ (2 * kOnes);  // zero bytes where the flag is 2
+        if (((t - kOnes) & ~t & kHigh) == 0) continue;
+        for (int k = x; k < x + 8; ++k)
+          if (fl[row + k] == Cell::kInterface) out.push_back({row + k, k, y, z});
+      }
+      for (; x < g.nx; ++x)
+        if (fl[row + x] == Cell::kInterface) out.push_back({row + x, x, y, z});
+    }
+}
 
 ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector<double>& rho,
                                const LatticeModel& m, ConversionScratch& sc, bool pushed) {

@@ -47,6 +47,10 @@ struct ConversionScratch {
   std::vector<std::size_t> to_liquid, to_gas, fresh, seen, cluster, liquid;
 };
 
+// Every interface cell of s in index order, with its coordinates (eight flags at a time:
+// interface is the only flag equal to 2).
+void collect_interface(const State& s, std::vector<ConversionScratch::Site>& out);
+
 // pushed: s.f is in the pushed layout of f_index() (between the steps of an AA pair); other
 // is then unused but still zeroed at new gas cells.
 ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector<double>& rho,

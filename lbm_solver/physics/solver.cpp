@@ -1,7 +1,6 @@
 #include "lbm_solver/physics/solver.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -61,26 +60,14 @@ void Solver::check_surface() {
 }
 
 void Solver::take_snapshot(bool pushed) {
-  // The cells: interface cells in index order, eight flags at a time (interface is the only
-  // flag 2), then the liquid cells next to outflow cells.
+  // The cells: the interface cells in index order, then the liquid cells next to outflow cells.
   const Grid& g = state_.grid;
   const Cell* fl = state_.flag.data();
-  const std::size_t n = g.cells();
-  constexpr std::uint64_t kOnes = 0x0101010101010101ULL, kHigh = 0x8080808080808080ULL;
   std::vector<std::size_t>& cells = snap_scratch_;
   cells.clear();
-  std::size_t i = 0;
   if (features_.free_surface) {
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t w;
-      std::memcpy(&w, fl + i, 8);
-      const std::uint64_t t = w ^ (2 * kOnes);  // zero bytes where the flag is 2
-      if (((t - kOnes) & ~t & kHigh) == 0) continue;
-      for (std::size_t k = i; k < i + 8; ++k)
-        if (fl[k] == Cell::kInterface) cells.push_back(k);
-    }
-    for (; i < n; ++i)
-      if (fl[i] == Cell::kInterface) cells.push_back(i);
+    collect_interface(state_, snap_sites_);
+    for (const ConversionScratch::Site& c : snap_sites_) cells.push_back(c.idx);
   }
   for (std::size_t c : near_outflow_)
     if (fl[c] == Cell::kLiquid) cells.push_back(c);

@@ -81,6 +81,7 @@ class Solver {
   std::vector<double> snap_next_;
   std::vector<std::int32_t> snap_old_;
   std::vector<std::size_t> snap_scratch_, snap_gather_;
+  std::vector<ConversionScratch::Site> snap_sites_;
   bool carry_ = false;
   bool map_valid_ = false;  // map_ was built for grains_' radii and positions
   std::vector<double> other_, rho_, row_outflow_;
