@@ -73,7 +73,8 @@ void sweep_impl(SweepInput& in) {
   constexpr std::size_t kNoRow = ~std::size_t(0);
   // Where cell (x, idx) sends its post-collision f_q under kPush, and so where its own f_q of
   // the previous step lies under kLocal: slot opp(q) of cell x + c_q, or slot q of the cell itself
-  // beyond a closed face (where kLocal reads it back as the bounced-back value).
+  // beyond a closed face (where kLocal reads it back as the bounced-back value). The mapping of
+  // f_index() (state.hpp), here from the row tables: f_index divides per call.
   auto push_target = [&](int q, int x, std::size_t idx, const std::size_t* pushrow) {
     const int px = tx[std::size_t(1 + kC[q][0]) * nx + x];
     if (px < 0 || pushrow[q] == kNoRow) return std::size_t(q) * fs + idx;
