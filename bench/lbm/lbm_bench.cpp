@@ -128,7 +128,7 @@ class DamCase {
   void run(int steps) {
     auto active = [&] {
       long long a = 0;
-      for (Cell f : solver_.state().flag) a += f == Cell::kLiquid || f == Cell::kInterface;
+      for (Cell f : solver_.flags()) a += f == Cell::kLiquid || f == Cell::kInterface;
       return a;
     };
     for (int k = 0; k < steps; k += 2) {
@@ -154,7 +154,7 @@ class DamCase {
 
   char which() const { return which_; }
   Result result() const {
-    const Grid& g = solver_.state().grid;
+    const Grid& g = solver_.grid();
     return {double(active_) / seconds_ / 1e6, double(active_) / steps_ / double(g.cells()),
             double(active_) / cpu_ / 1e6};
   }

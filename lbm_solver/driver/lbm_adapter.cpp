@@ -187,18 +187,16 @@ class LbmSolver : public participant::Solver {
       throw SolverError(std::string("grains refused: ") + e.what(), "grains");
     }
     // The weight of the fluid each grain covers, subtracted from its load (see the top).
-    const State& st = solver_->state();
+    // (Through the solver's per-cell reads, not state(), which may change the layout of f.)
+    const std::vector<Cell>& flag = solver_->flags();
     const GrainMap& map = solver_->grain_map();
     covered_mass_.assign(grains_.size(), 0.0);
     std::vector<int> slots(grains_.size(), 0);
-    const std::size_t n = st.grid.stride();  // of st.f
     for (std::size_t k = 0; k < map.cell.size(); ++k) {
       const std::size_t c = map.cell[k];
       ++slots[map.grain[k]];
-      if (st.flag[c] != Cell::kLiquid && st.flag[c] != Cell::kInterface) continue;
-      double rho = 0;
-      for (int q = 0; q < kQ; ++q) rho += st.f[q * n + c];
-      covered_mass_[map.grain[k]] += rho;
+      if (flag[c] != Cell::kLiquid && flag[c] != Cell::kInterface) continue;
+      covered_mass_[map.grain[k]] += solver_->density(c);
     }
     unresolved_ = 0;
     for (std::size_t i = 0; i < grains_.size(); ++i) {
@@ -216,20 +214,21 @@ class LbmSolver : public participant::Solver {
 
   // Fluid mass [kg] in the cells whose centres lie upstream of the plane x = x_cut.
   double retained_mass(double x_cut) const {
-    const State& st = solver_->state();
-    const Grid& g = st.grid;
-    const std::size_t n = g.stride();                      // of st.f
+    const Lattice& s = *solver_;  // per-cell reads: state() may change the layout of f
+    const Grid& g = s.grid();
+    const std::vector<Cell>& flag = s.flags();
     const double cut = (x_cut - g.origin.x) / g.dx - 0.5;  // centre of cell i at i + 1/2
     const int nx = std::clamp(static_cast<int>(std::ceil(cut)), 0, g.nx);
-    double m = 0;
+    double m = 0, f[kQ];
     for (int z = 0; z < g.nz; ++z)
       for (int y = 0; y < g.ny; ++y)
         for (int x = 0; x < nx; ++x) {
           const std::size_t i = g.index(x, y, z);
-          if (st.flag[i] == Cell::kInterface) {
-            m += st.mass[i];
-          } else if (st.flag[i] == Cell::kLiquid) {
-            for (int q = 0; q < kQ; ++q) m += st.f[q * n + i];
+          if (flag[i] == Cell::kInterface) {
+            m += s.masses()[i];
+          } else if (flag[i] == Cell::kLiquid) {
+            s.distributions(x, y, z, f);
+            for (int q = 0; q < kQ; ++q) m += f[q];
           }
         }
     return solver_->units().mass_to_si(m);

@@ -16,42 +16,44 @@ struct CellMoments {
   double rho, u[3];
 };
 
-CellMoments cell_moments(const State& s, const LatticeModel& m, std::size_t i) {
-  const std::size_t fs = s.grid.stride();
-  double f[kQ], j[3];
+CellMoments cell_moments(const double f[kQ], const LatticeModel& m) {
+  double j[3];
   CellMoments c{};
-  for (int q = 0; q < kQ; ++q) f[q] = s.f[q * fs + i];
   moments(f, c.rho, j);
   // f is post-collision: j_post = j_pre + F, and u = (j_pre + F/2)/rho = (j_post - F/2)/rho.
   for (int a = 0; a < 3; ++a) c.u[a] = (j[a] - 0.5 * c.rho * m.g[a]) / c.rho;
   return c;
 }
 
-// Liquid cells carry their density, interface cells their tracked mass.
-double cell_mass(const State& s, std::size_t i) {
-  if (s.flag[i] == Cell::kInterface) return s.mass[i];
-  const std::size_t fs = s.grid.stride();
-  double r = 0;
-  for (int q = 0; q < kQ; ++q) r += s.f[q * fs + i];
-  return r;
-}
-
 }  // namespace
 
-double lattice_mass(const State& s) {
-  double mass = 0;
-  for (std::size_t i = 0; i < s.grid.cells(); ++i)
-    if (fluid(s.flag[i])) mass += cell_mass(s, i);
+// Liquid cells carry their density, interface cells their tracked mass.
+double lattice_mass(const State& s, bool pushed) {
+  const Grid& g = s.grid;
+  double mass = 0, f[kQ];
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t i = g.index(x, y, z);
+        if (s.flag[i] == Cell::kInterface) {
+          mass += s.mass[i];
+        } else if (s.flag[i] == Cell::kLiquid) {
+          load_cell(s, pushed, x, y, z, f);
+          double r = 0;
+          for (int q = 0; q < kQ; ++q) r += f[q];
+          mass += r;
+        }
+      }
   return mass;
 }
 
 Inspection inspect(const State& s, const LatticeModel& m, const Units& un, double reference_mass,
-                   const DivergenceLimits& lim) {
+                   const DivergenceLimits& lim, bool pushed) {
   Inspection out;
   Diagnostics& d = out.diagnostics;
   d.step = s.step;
   const Grid& g = s.grid;
-  const std::size_t n = g.cells(), fs = g.stride();
+  const std::size_t n = g.cells();
   auto report = [&](const std::string& crit, std::size_t i, const std::string& detail) {
     Divergence v;
     v.criterion = crit;
@@ -70,32 +72,37 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
     return out;
   };
   double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!fluid(s.flag[i])) continue;
-    for (int q = 0; q < kQ; ++q)
-      if (!std::isfinite(s.f[q * fs + i])) return report("NaN", i, "non-finite distribution");
-    if (!std::isfinite(s.mass[i])) return report("NaN", i, "non-finite mass");
-    const CellMoments c = cell_moments(s, m, i);
-    if (!(c.rho > 0)) {
-      std::ostringstream os;
-      os << "density " << c.rho << " <= 0";
-      return report("negative density", i, os.str());
-    }
-    const double u2 = c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2];
-    const double sp = std::sqrt(u2);
-    if (sp > lim.max_lattice_speed) {
-      std::ostringstream os;
-      os << "lattice speed " << sp << " above the bound " << lim.max_lattice_speed
-         << " (reduce dt or the inflow speed)";
-      return report("lattice speed", i, os.str());
-    }
-    const double cm = s.flag[i] == Cell::kInterface ? s.mass[i] : c.rho;
-    mass += cm;
-    for (int a = 0; a < 3; ++a) p[a] += cm * c.u[a];
-    ke += 0.5 * cm * u2;
-    umax = std::max(umax, sp);
-    (s.flag[i] == Cell::kLiquid ? d.liquid_cells : d.interface_cells) += 1;
-  }
+  double f[kQ];
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t i = g.index(x, y, z);
+        if (!fluid(s.flag[i])) continue;
+        load_cell(s, pushed, x, y, z, f);
+        for (int q = 0; q < kQ; ++q)
+          if (!std::isfinite(f[q])) return report("NaN", i, "non-finite distribution");
+        if (!std::isfinite(s.mass[i])) return report("NaN", i, "non-finite mass");
+        const CellMoments c = cell_moments(f, m);
+        if (!(c.rho > 0)) {
+          std::ostringstream os;
+          os << "density " << c.rho << " <= 0";
+          return report("negative density", i, os.str());
+        }
+        const double u2 = c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2];
+        const double sp = std::sqrt(u2);
+        if (sp > lim.max_lattice_speed) {
+          std::ostringstream os;
+          os << "lattice speed " << sp << " above the bound " << lim.max_lattice_speed
+             << " (reduce dt or the inflow speed)";
+          return report("lattice speed", i, os.str());
+        }
+        const double cm = s.flag[i] == Cell::kInterface ? s.mass[i] : c.rho;
+        mass += cm;
+        for (int a = 0; a < 3; ++a) p[a] += cm * c.u[a];
+        ke += 0.5 * cm * u2;
+        umax = std::max(umax, sp);
+        (s.flag[i] == Cell::kLiquid ? d.liquid_cells : d.interface_cells) += 1;
+      }
   d.fluid_mass = un.mass_to_si(mass);
   const double vs = un.dx() / un.dt();
   d.momentum = {un.mass_to_si(p[0]) * vs, un.mass_to_si(p[1]) * vs, un.mass_to_si(p[2]) * vs};
@@ -114,16 +121,18 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
   return out;
 }
 
-Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& un) {
+Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& un, bool pushed) {
   DivergenceLimits none;
   none.max_lattice_speed = std::numeric_limits<double>::infinity();
   none.max_relative_mass_drift = std::numeric_limits<double>::infinity();
-  return inspect(s, m, un, lattice_mass(s) + s.outflow_mass, none).diagnostics;
+  // (No drift check, so the reference mass is not needed: 1 avoids a second pass.)
+  return inspect(s, m, un, 1.0, none, pushed).diagnostics;
 }
 
 std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m,
-                                           double reference_mass, const DivergenceLimits& lim) {
-  return inspect(s, m, Units(1, 1, 1), reference_mass, lim).divergence;
+                                           double reference_mass, const DivergenceLimits& lim,
+                                           bool pushed) {
+  return inspect(s, m, Units(1, 1, 1), reference_mass, lim, pushed).divergence;
 }
 
 }  // namespace dfb::lbm

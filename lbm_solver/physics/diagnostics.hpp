@@ -24,7 +24,8 @@ struct Diagnostics {
 
 // Velocities are the physical u = (sum f c - rho g / 2) / rho of the stored post-collision f
 // (grain forcing is not subtracted, so inside grains this is approximate).
-Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& u);
+// pushed: f in the pushed layout (state.hpp, f_index), as Solver may leave it between calls.
+Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& u, bool pushed = false);
 
 struct DivergenceLimits {
   double max_lattice_speed = 0.35;  // ~ Mach 0.6
@@ -40,7 +41,8 @@ struct Divergence {
 
 // reference_mass: lattice mass at the start (outflow is added back before comparing).
 std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m,
-                                           double reference_mass, const DivergenceLimits& lim);
+                                           double reference_mass, const DivergenceLimits& lim,
+                                           bool pushed = false);
 
 // Both in one pass over the lattice (what a driver calls after every window): the figures, and
 // the first divergence in cell order (the figures are then incomplete).
@@ -49,9 +51,9 @@ struct Inspection {
   std::optional<Divergence> divergence;
 };
 Inspection inspect(const State& s, const LatticeModel& m, const Units& u, double reference_mass,
-                   const DivergenceLimits& lim);
+                   const DivergenceLimits& lim, bool pushed = false);
 
 // Lattice fluid mass: density of liquid cells plus tracked mass of interface cells.
-double lattice_mass(const State& s);
+double lattice_mass(const State& s, bool pushed = false);
 
 }  // namespace dfb::lbm

@@ -143,12 +143,34 @@ Kernel Solver::kernel() const {
   return plain_box_ ? Kernel::kPlainBox : Kernel::kGeneral;
 }
 
+void Solver::settle() const {
+  if (!pushed_) return;
+  unpush(state_);
+  pushed_ = false;
+}
+
+void Solver::allow_in_place(bool on) {
+  settle();
+  allow_in_place_ = on;
+}
+
+double Solver::density(std::size_t i) const {
+  const Grid& g = state_.grid;
+  const std::size_t nx = std::size_t(g.nx), ny = std::size_t(g.ny);
+  double f[kQ];
+  distributions(int(i % nx), int(i / nx % ny), int(i / (nx * ny)), f);
+  double r = 0;
+  for (int q = 0; q < kQ; ++q) r += f[q];
+  return r;
+}
+
 void Solver::restore(const State& s) {
   if (s.grid.nx != state_.grid.nx || s.grid.ny != state_.grid.ny || s.grid.nz != state_.grid.nz)
     throw std::invalid_argument("restore: state grid differs from the solver grid");
   if (s.f.size() != kQ * s.grid.stride() || s.flag.size() != s.grid.cells())
     throw std::invalid_argument("restore: state arrays do not match the grid size");
   state_ = s;
+  pushed_ = false;
   other_ = state_.f;
   map_valid_ = false;  // the wall flags may differ
   refresh_features();
@@ -192,6 +214,7 @@ void Solver::set_grains(std::span<const GrainState> grains) {
 void Solver::advance(int steps) {
   if (steps < 0) throw std::invalid_argument("advance: steps must be >= 0");
   int i = 0;
+  if (!in_place()) settle();  // the other sweeps read the usual layout
   if (plain_box_) {
     // AA pattern: two steps in place on one array per call (sweep_box_aa.hpp), which leaves
     // state_.f in the usual layout. An odd last step takes the two-array kernel; both give the
@@ -200,14 +223,12 @@ void Solver::advance(int steps) {
       sweep_box_aa_pair(state_.grid, model_, state_.f.data());
       state_.step += 2;
     }
-  } else if (in_place_ok_) {
-    // The same for the general sweep (sweep_general.hpp, SweepMode): the first step sends the
-    // values on in place, the conversions run on that layout, the second step brings them
-    // back. Bit for bit two two-array steps.
-    for (; i + 2 <= steps; i += 2) {
-      step(SweepMode::kPush);
-      step(SweepMode::kLocal);
-    }
+  } else if (in_place()) {
+    // The same for the general sweep (sweep_general.hpp, SweepMode), every step in place: a
+    // kPush step sends the values on in place, the conversions run on that layout, the kLocal
+    // step brings them back. A pair may span two calls (pushed_): one step per coupling window
+    // runs in place too. Bit for bit the two-array steps.
+    for (; i < steps; ++i) step(pushed_ ? SweepMode::kLocal : SweepMode::kPush);
   }
   for (; i < steps; ++i) step();
 }
@@ -244,6 +265,7 @@ void Solver::step(SweepMode mode) {
   in.row_outflow = row_outflow_.data();
   for (int a = 0; a < 3; ++a) in.axis[a] = &axis_[a];
   sweep_general(in, features_);
+  if (in_place) pushed_ = mode == SweepMode::kPush;
   if (in.in_place_violations > 0)
     throw std::logic_error("LBM: " + std::to_string(in.in_place_violations) +
                            " liquid cells touch gas cells at step " + std::to_string(state_.step) +
@@ -295,7 +317,7 @@ std::vector<GrainLoad> Solver::window_loads() const {
 }
 
 std::optional<Divergence> Solver::check(const DivergenceLimits& lim) const {
-  return check_divergence(state_, model_, reference_mass_, lim);
+  return check_divergence(state_, model_, reference_mass_, lim, pushed_);
 }
 
 }  // namespace dfb::lbm

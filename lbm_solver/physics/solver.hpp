@@ -26,7 +26,24 @@ class Solver {
   // Throws std::invalid_argument for invalid parameters or a grid/units mismatch.
   Solver(State initial, const ModelSpec& spec);
 
-  const State& state() const { return state_; }
+  // The state in the usual layout of f. An advance() with an odd number of in-place steps
+  // leaves f in the pushed layout (state.hpp, f_index) for the next call to finish the pair;
+  // state() then first brings it back (unpush: one pass over f, no physics changes, the next
+  // step just starts a new pair). Per-window readers use grid(), flags(), masses() and
+  // distributions(), which leave the layout as it is.
+  const State& state() const {
+    settle();
+    return state_;
+  }
+  const Grid& grid() const { return state_.grid; }
+  const std::vector<Cell>& flags() const { return state_.flag; }
+  const std::vector<double>& masses() const { return state_.mass; }
+  // The post-collision distributions of cell (x, y, z), wherever they lie.
+  void distributions(int x, int y, int z, double f[kQ]) const {
+    load_cell(state_, pushed_, x, y, z, f);
+  }
+  // Their sum, the cell's density; of cell index i (decoded: for the few cells of a list).
+  double density(std::size_t i) const;
   // Replace the whole state (restart). The continuation is bit-identical to the run that
   // produced `s`, provided the same grains are set for the current window.
   void restore(const State& s);
@@ -36,7 +53,11 @@ class Solver {
   Kernel kernel() const;
   // The general kernel runs its steps in place in pairs (SweepMode::kPush then kLocal) rather
   // than between two arrays (same results, fewer bytes moved).
-  bool in_place() const { return !plain_box_ && in_place_ok_; }
+  // An odd number of them leaves the pair half done until the next advance() or state().
+  bool in_place() const { return !plain_box_ && in_place_ok_ && allow_in_place_; }
+  // Off: the general kernel steps between two arrays (the reference of the in-place tests, and
+  // a same-process comparison for benchmarks). On by default.
+  void allow_in_place(bool on);
   SweepFeatures features() const { return features_; }
 
   // Grains for the next window (SI); replaces the previous set and resets the load averages.
@@ -50,11 +71,11 @@ class Solver {
   // The cells the current grains cover (set by set_grains).
   const GrainMap& grain_map() const { return map_; }
 
-  Diagnostics diagnostics() const { return diagnose(state_, model_, units_); }
+  Diagnostics diagnostics() const { return diagnose(state_, model_, units_, pushed_); }
   std::optional<Divergence> check(const DivergenceLimits& lim = {}) const;
   // diagnostics() and check() in one pass (the drivers' per-window call).
   Inspection inspect(const DivergenceLimits& lim = {}) const {
-    return lbm::inspect(state_, model_, units_, reference_mass_, lim);
+    return lbm::inspect(state_, model_, units_, reference_mass_, lim, pushed_);
   }
   double reference_mass() const { return reference_mass_; }
 
@@ -63,8 +84,13 @@ class Solver {
   void refresh_features();
   void check_surface();
   void take_snapshot(bool pushed);
+  // Brings f back to the usual layout if it is pushed.
+  void settle() const;
 
-  State state_;
+  // mutable: state() const may change the layout of f (settle), never the values it stands for.
+  mutable State state_;
+  mutable bool pushed_ = false;  // f is in the pushed layout: the next in-place step is kLocal
+  bool allow_in_place_ = true;
   Units units_;
   LatticeModel model_;
   SweepFeatures features_;

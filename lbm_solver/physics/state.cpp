@@ -12,10 +12,15 @@ void validate(const Grid& g) {
 }
 
 std::size_t f_index(const Grid& g, bool pushed, int q, std::size_t i) {
-  const std::size_t fs = g.stride();
+  if (!pushed || q == 0) return std::size_t(q) * g.stride() + i;
+  const std::size_t nx = std::size_t(g.nx), ny = std::size_t(g.ny);
+  return f_index(g, pushed, q, int(i % nx), int(i / nx % ny), int(i / (nx * ny)));
+}
+
+std::size_t f_index(const Grid& g, bool pushed, int q, int x, int y, int z) {
+  const std::size_t fs = g.stride(), i = g.index(x, y, z);
   if (!pushed || q == 0) return std::size_t(q) * fs + i;
-  int c[3] = {int(i % std::size_t(g.nx)), int(i / std::size_t(g.nx) % std::size_t(g.ny)),
-              int(i / (std::size_t(g.nx) * std::size_t(g.ny)))};
+  int c[3] = {x, y, z};
   const int n[3] = {g.nx, g.ny, g.nz};
   for (int a = 0; a < 3; ++a) {
     c[a] += kC[q][a];
@@ -24,6 +29,62 @@ std::size_t f_index(const Grid& g, bool pushed, int q, std::size_t i) {
     c[a] = wrap(c[a], n[a]);
   }
   return std::size_t(opposite(q)) * fs + g.index(c[0], c[1], c[2]);
+}
+
+namespace {
+bool fluid(Cell c) {
+  return c == Cell::kLiquid || c == Cell::kInterface;
+}
+}  // namespace
+
+void load_cell(const State& s, bool pushed, int x, int y, int z, double out[kQ]) {
+  const Grid& g = s.grid;
+  const std::size_t fs = g.stride(), i = g.index(x, y, z);
+  const double* f = s.f.data();
+  if (!pushed) {
+    for (int q = 0; q < kQ; ++q) out[q] = f[std::size_t(q) * fs + i];
+    return;
+  }
+  if (x > 0 && x + 1 < g.nx && y > 0 && y + 1 < g.ny && z > 0 && z + 1 < g.nz) {
+    // Inside: all 18 neighbours exist, none across a face.
+    const std::ptrdiff_t sy = g.nx, sz = std::ptrdiff_t(g.nx) * g.ny;
+    out[0] = f[i];
+    for (int q = 1; q < kQ; ++q)
+      out[q] = f[std::ptrdiff_t(opposite(q)) * std::ptrdiff_t(fs) + std::ptrdiff_t(i) + kC[q][0] +
+                 kC[q][1] * sy + kC[q][2] * sz];
+    return;
+  }
+  for (int q = 0; q < kQ; ++q) out[q] = f[f_index(g, true, q, x, y, z)];
+}
+
+void unpush(State& s) {
+  const Grid& g = s.grid;
+  const std::size_t fs = g.stride();
+  double* f = s.f.data();
+  const Cell* fl = s.flag.data();
+  // Each pair is visited once, from the cell whose direction of the pair is odd (opposite
+  // pairs are (1, 2), (3, 4), ...): no two iterations touch the same slot, so the planes can
+  // run in parallel and the result is the same for any thread count.
+#pragma omp parallel for schedule(static) if (g.cells() >= kParallelMin)
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t i = g.index(x, y, z);
+        const bool own = fluid(fl[i]);
+        if (!own) f[i] = 0.0;
+        for (int q = 1; q < kQ; ++q) {
+          const std::size_t at = f_index(g, true, q, x, y, z), mine = std::size_t(q) * fs + i;
+          if (at == mine) {  // beyond a closed face: in place already
+            if (!own) f[mine] = 0.0;
+            continue;
+          }
+          if (q % 2 == 0) continue;  // the pair's other cell visits it
+          const std::size_t nb = at - std::size_t(opposite(q)) * fs;
+          const double a = f[mine], b = f[at];
+          f[mine] = own ? b : 0.0;
+          f[at] = fluid(fl[nb]) ? a : 0.0;
+        }
+      }
 }
 
 std::vector<int> axis_table(int n, bool periodic) {

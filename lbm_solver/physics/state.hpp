@@ -44,11 +44,21 @@ struct Grid {
 void validate(const Grid& g);
 
 // Index in State::f of the post-collision f_q of cell i. In the usual layout q * stride + i.
-// In the pushed layout, which only exists inside Solver::advance between the two steps of an
-// AA pair (sweep_general.hpp, SweepMode::kPush), the value was sent on towards its destination
-// and lies in slot opp(q) of cell i + c_q, or in slot q of i itself where i + c_q is beyond a
-// closed face.
+// In the pushed layout, which the in-place sweep leaves after the first step of an AA pair
+// (sweep_general.hpp, SweepMode::kPush; Solver keeps it between advance() calls), the value
+// was sent on towards its destination and lies in slot opp(q) of cell i + c_q, or in slot q of
+// i itself where i + c_q is beyond a closed face.
 std::size_t f_index(const Grid& g, bool pushed, int q, std::size_t i);
+// The same for cell (x, y, z), without dividing.
+std::size_t f_index(const Grid& g, bool pushed, int q, int x, int y, int z);
+
+struct State;
+// The 19 post-collision values of cell (x, y, z) in either layout.
+void load_cell(const State& s, bool pushed, int x, int y, int z, double out[kQ]);
+// Brings a pushed layout back to the usual one in place: the two slots of each AA pair (slot q
+// of x and slot opp(q) of x + c_q) trade their values, and the slots of cells that are neither
+// liquid nor interface are zeroed (as the usual layout has them). One pass over f.
+void unpush(State& s);
 
 // Neighbour coordinate along one axis of n cells for offset d in {-1,0,1} at entry
 // (d+1)*n + i, or -1 beyond a closed face.

@@ -1,10 +1,11 @@
-// The in-place general sweep (SweepMode::kPush then kLocal, sweep_general.hpp) against two
-// two-array steps: Solver::advance(n) takes its steps in pairs in place, advance(1) takes one
-// two-array step, so advance(n) and n calls of advance(1) must leave the same State bit for
-// bit (distributions of every cell including the zeros of gas and wall cells, mass, fill, flags,
-// outflow, clamp counts) and the same grain loads. Exact equality is the right tolerance: both
-// orders evaluate the same arithmetic on the same values, only where the values are stored
-// differs.
+// The in-place general sweep (SweepMode::kPush then kLocal, sweep_general.hpp) against the
+// two-array sweep (Solver::allow_in_place(false)): the in-place solver takes every step in place,
+// an AA pair possibly spanning two advance() calls (the pushed layout kept between them, state()
+// bringing it back), so advance(n), n calls of advance(1) and n two-array steps must leave the
+// same State bit for bit (distributions of every cell including the zeros of gas and wall cells,
+// mass, fill, flags, outflow, clamp counts) and the same grain loads. Exact equality is the right
+// tolerance: all orders evaluate the same arithmetic on the same values, only where the values
+// are stored differs.
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -23,12 +24,17 @@ struct Outcome {
   std::vector<GrainLoad> loads;
 };
 
+// How the steps are taken: in place in one advance() call, in place one step per call (every
+// call ends half-way through a pair or after it), or between two arrays one step per call.
+enum class Way { kOneCall, kStepByStep, kTwoArrays };
+
 Outcome run(const State& init, const ModelSpec& spec, std::span<const GrainState> grains, int steps,
-            bool pairs) {
+            Way way) {
   Solver s(init, spec);
   if (!grains.empty()) s.set_grains(grains);
   EXPECT_TRUE(s.in_place());
-  if (pairs) {
+  s.allow_in_place(way != Way::kTwoArrays);
+  if (way == Way::kOneCall) {
     s.advance(steps);
   } else {
     for (int k = 0; k < steps; ++k) s.advance(1);
@@ -46,6 +52,31 @@ void expect_same(const Outcome& a, const Outcome& b) {
   if (!a.loads.empty()) {
     EXPECT_EQ(std::memcmp(a.loads.data(), b.loads.data(), a.loads.size() * sizeof(GrainLoad)), 0);
   }
+}
+
+// Both in-place ways against the two-array steps.
+Outcome expect_in_place_same(const State& init, const ModelSpec& spec,
+                             std::span<const GrainState> grains, int steps) {
+  const Outcome ref = run(init, spec, grains, steps, Way::kTwoArrays);
+  {
+    SCOPED_TRACE("one advance() call");
+    expect_same(run(init, spec, grains, steps, Way::kOneCall), ref);
+  }
+  {
+    SCOPED_TRACE("one step per advance() call");
+    expect_same(run(init, spec, grains, steps, Way::kStepByStep), ref);
+  }
+  return ref;
+}
+
+bool same_diagnostics(const Diagnostics& a, const Diagnostics& b) {
+  auto eq = [](double u, double v) { return std::memcmp(&u, &v, sizeof(double)) == 0; };
+  return a.step == b.step && eq(a.fluid_mass, b.fluid_mass) && eq(a.momentum.x, b.momentum.x) &&
+         eq(a.momentum.y, b.momentum.y) && eq(a.momentum.z, b.momentum.z) &&
+         eq(a.kinetic_energy, b.kinetic_energy) && eq(a.max_lattice_speed, b.max_lattice_speed) &&
+         eq(a.outflow_mass, b.outflow_mass) && a.clamp_low == b.clamp_low &&
+         a.clamp_high == b.clamp_high && a.liquid_cells == b.liquid_cells &&
+         a.interface_cells == b.interface_cells;
 }
 
 // Cells of each kind in a state (to show a scene exercises what it is meant to).
@@ -69,8 +100,7 @@ TEST(lbm_InPlace, DamBreakWithGrainsEqualsTwoArraySteps) {
                                 {2, 2.0, {8, 5, 12}, {0, 0, -0.01}, {0.01, 0, 0}}};
   for (int t = 1; t <= 2; ++t) {
     omp_set_num_threads(t);
-    const Outcome a = run(init, spec, grains, 60, true), b = run(init, spec, grains, 60, false);
-    expect_same(a, b);
+    const Outcome a = expect_in_place_same(init, spec, grains, 60);
     // Guards that the scene exercises what it is for, not tolerances: measured 566 interface
     // cells and 30 594 clamps; a few would already reach the snapshot and clamp paths.
     EXPECT_GT(count(a.state, Cell::kInterface), 100);
@@ -88,8 +118,7 @@ TEST(lbm_InPlace, FreeSurfaceOutflowEqualsTwoArraySteps) {
   mark_outflow(init, box_region({35, -1, -1}, {38, 8, 13}));
   fill_region(init, box_region({18, -1, 0}, {35, 8, 8}));
   finalize_fluid(init, m, true);
-  const Outcome a = run(init, spec, {}, 80, true), b = run(init, spec, {}, 80, false);
-  expect_same(a, b);
+  const Outcome a = expect_in_place_same(init, spec, {}, 80);
   EXPECT_GT(a.state.outflow_mass, 1.0);  // the outflow branch ran (measured 44.8)
 }
 
@@ -115,9 +144,7 @@ TEST(lbm_InPlace, WallsMovingLidAndRheologiesEqualTwoArraySteps) {
     perturb(init);
     const GrainState grain{7, 1.6, {5.0, 6.0, 2.5}, {0.01, 0, 0}, {0, 0.005, 0}};
     const int ns = 13;
-    const Outcome a = run(init, spec, std::span(&grain, 1), ns, true);
-    const Outcome b = run(init, spec, std::span(&grain, 1), ns, false);
-    expect_same(a, b);
+    expect_in_place_same(init, spec, std::span(&grain, 1), ns);
   }
 }
 
@@ -133,9 +160,8 @@ TEST(lbm_InPlace, SmallGridsEqualTwoArraySteps) {
       fill_region(init, box_region({-1, -1, 0}, {0.6 * nx + 0.5, 9, 6}));
       finalize_fluid(init, m, true);
       perturb(init);
-      const Outcome a = run(init, spec, {}, 30, true), b = run(init, spec, {}, 30, false);
       SCOPED_TRACE(testing::Message() << "nx " << nx << " periodic " << per);
-      expect_same(a, b);
+      expect_in_place_same(init, spec, {}, 30);
     }
 }
 
@@ -152,17 +178,35 @@ TEST(lbm_InPlace, DropletBroughtToRestEqualsTwoArraySteps) {
   perturb(init);
   const std::size_t drop = init.grid.index(9, 5, 14);
   ASSERT_EQ(init.flag[drop], Cell::kInterface);
-  const Outcome a = run(init, spec, {}, 40, true), b = run(init, spec, {}, 40, false);
-  expect_same(a, b);
+  const Outcome a = expect_in_place_same(init, spec, {}, 40);
   EXPECT_EQ(a.state.flag[drop], Cell::kInterface);  // still there, held at rest
+}
+
+// Every fluid cell's distributions as the solver reads them in its current layout (the per-window
+// readers' path) against the usual layout of `ref`.
+bool same_distributions(const Solver& s, const State& ref) {
+  const Grid& g = ref.grid;
+  double f[kQ];
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t i = g.index(x, y, z);
+        if (ref.flag[i] != Cell::kLiquid && ref.flag[i] != Cell::kInterface) continue;
+        s.distributions(x, y, z, f);
+        for (int q = 0; q < kQ; ++q)
+          if (std::memcmp(&f[q], &ref.f[q * g.stride() + i], sizeof(double)) != 0) return false;
+      }
+  return true;
 }
 
 // The debris-flow case: a free surface in a half-pipe channel (wall cells along the fluid,
 // new interface and gas cells next to walls) running into outflow cells, with a moving grain,
 // above kParallelMin, on one and two threads. The in-place run is cut into advance() calls of
-// 2, 1, 3, 2, ... steps (so two-array steps fall between the pairs), gets new grains between
-// calls and is restored from its own state once; the other run takes every step alone with the
-// same grains at the same steps.
+// 2, 1, 3, 2, ... steps (so pairs span calls), gets new grains between calls (also half-way
+// through a pair), is read between calls as a driver reads it (inspect(), distributions(),
+// density(), window loads: in whatever layout it is), has its state taken half-way through a
+// pair once, is restored from its own state once and takes one call between two arrays; the
+// other run takes every step between two arrays with the same grains at the same steps.
 TEST(lbm_InPlace, ChannelWithWallsOutflowGrainsAndCallSplitsEqualsTwoArraySteps) {
   ModelSpec spec = lattice_spec(0.58, {3e-4, 0, -4e-4});
   spec.collision = Collision::kTrt;
@@ -176,24 +220,52 @@ TEST(lbm_InPlace, ChannelWithWallsOutflowGrainsAndCallSplitsEqualsTwoArraySteps)
   finalize_fluid(init, m, true);
   ASSERT_GE(init.grid.cells(), kParallelMin);
   ASSERT_GT(count(init, Cell::kWall), 1000);
-  const int splits[] = {2, 1, 3, 2, 2, 1, 4, 2, 3, 2, 2, 1, 2, 4, 2, 2, 3, 2, 2, 2};
+  const int splits[] = {2, 1, 3, 2, 2, 1, 4, 2, 3, 2, 2, 1, 2, 4, 2, 2, 3, 2, 2, 2, 1, 1, 1};
   auto grain_at = [](int k) {
     return GrainState{3, 1.8, {6.0 + 0.05 * k, 8.0, 3.5}, {0.05, 0, 0}, {0, 0.01, 0}};
   };
+  const std::size_t probe = init.grid.index(40, 8, 6);  // a liquid cell
   for (int t = 1; t <= 2; ++t) {
     omp_set_num_threads(t);
     Solver a(init, spec), b(init, spec);
     ASSERT_TRUE(a.in_place());
-    int k = 0;
+    b.allow_in_place(false);
+    int k = 0, half_way = 0;
+    bool pushed = false;
     for (int n : splits) {
+      SCOPED_TRACE(testing::Message() << "threads " << t << " step " << k);
       const GrainState g = grain_at(k);
       a.set_grains(std::span(&g, 1));
       b.set_grains(std::span(&g, 1));
-      if (k == 20) a.restore(State(a.state()));
+      // pushed: a's pair is half done (an odd number of in-place steps since the layout was
+      // last brought back by state(), restore() or a two-array call).
+      if (k == 11) {
+        EXPECT_TRUE(pushed);
+        EXPECT_TRUE(same_state(a.state(), b.state()));  // brought back half-way
+        pushed = false;
+      }
+      if (k == 20) {
+        a.restore(State(a.state()));
+        pushed = false;
+      }
+      a.allow_in_place(k != 15);
       a.advance(n);
+      pushed = k != 15 && (pushed != (n % 2 == 1));
       for (int i = 0; i < n; ++i) b.advance(1);
       k += n;
+      half_way += pushed;
+      const Inspection ia = a.inspect(), ib = b.inspect();
+      EXPECT_TRUE(same_diagnostics(ia.diagnostics, ib.diagnostics));
+      EXPECT_EQ(ia.divergence.has_value(), ib.divergence.has_value());
+      EXPECT_TRUE(same_diagnostics(a.diagnostics(), b.diagnostics()));
+      EXPECT_EQ(a.check().has_value(), b.check().has_value());
+      EXPECT_TRUE(same_distributions(a, b.state()));
+      const double da = a.density(probe), db = b.density(probe);
+      EXPECT_EQ(std::memcmp(&da, &db, sizeof(double)), 0);
+      const std::vector<GrainLoad> la = a.window_loads(), lb = b.window_loads();
+      EXPECT_EQ(std::memcmp(la.data(), lb.data(), la.size() * sizeof(GrainLoad)), 0);
     }
+    EXPECT_GT(half_way, 5);  // the readers met the pushed layout (not a tolerance)
     expect_same({a.state(), a.window_loads()}, {b.state(), b.window_loads()});
     // Guards as above (measured: outflow 37.8, 596 interface cells, 4292 wall cells).
     EXPECT_GT(a.state().outflow_mass, 0.5);
