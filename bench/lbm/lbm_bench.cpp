@@ -8,12 +8,17 @@
 // the time spent waiting for a core).
 // Case (a) runs the AA pattern (one array, two steps in place per pair, docs/lbm.md section 8),
 // and so do (b)-(d), with the general sweep (SweepMode::kPush, then kLocal).
-// (b)-(d) run interleaved, ten steps of each in turn, so their ratios are taken over the same
+// (e) is the coupled runs' pattern: (c) in windows of one step, each followed by the drivers'
+// per-window inspect(), taken in place (an AA pair spans two windows) and between two arrays
+// (Solver::allow_in_place(false)), both in the same run.
+// (b)-(e) run interleaved, ten steps of each in turn, so their ratios are taken over the same
 // minutes of a host whose speed drifts (on this VM by up to 1.5x within an hour); only the
-// solver's coupling and step are timed.
-// Usage: lbm_bench [--quick] [--case a|b|c|d] [--threads N] [--box N] [--dam-steps N]
+// solver's coupling and step (and in (e) the inspection) are timed.
+// Usage: lbm_bench [--quick] [--case a|b|c|d|e] [--threads N] [--box N] [--dam-steps N]
+//                  [--no-inspect]
 // (--box N: the box of (a) is N x N x N/2, e.g. 24 to measure the kernel in cache; --dam-steps N:
-// timed steps of (b)-(d), default 60, more for a profile.)
+// timed steps of (b)-(e), default 60, more for a profile; --no-inspect: (e) without the
+// inspections, to see what they cost.)
 #include <omp.h>
 
 #include <algorithm>
@@ -32,6 +37,8 @@ using namespace dfb::lbm;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+bool g_inspect = true;  // (e): inspect() after every window (--no-inspect: the steps alone)
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -98,12 +105,15 @@ Result run_box(int n, int steps) {
 }
 
 // One dam-break case: 'b' without grains; 'c' with 1000 immersed grains (radius 1-2.5 cells)
-// re-set every step (one coupling window per step); 'd' the same grains drifting by up to 0.01
-// cells per step along each axis, so the cells they cover are mapped again every step (at rest
-// the solver keeps the map and updates the velocities only).
+// re-set every window; 'd' the same grains drifting by up to 0.01 cells per step along each
+// axis, so the cells they cover are mapped again every window (at rest the solver keeps the map
+// and updates the velocities only); 'e' (in place) and 'f' (two arrays): 'c' in windows of one
+// step, each inspected.
 class DamCase {
  public:
-  explicit DamCase(char which) : which_(which), solver_(make_solver()) {
+  explicit DamCase(char which)
+      : which_(which), window_(which >= 'e' ? 1 : 2), solver_(make_solver()) {
+    solver_.allow_in_place(which != 'f');
     const int grains = which == 'b' ? 0 : 1000;
     unsigned long long lcg = 12345;
     auto rnd = [&] {
@@ -131,7 +141,7 @@ class DamCase {
       for (Cell f : solver_.flags()) a += f == Cell::kLiquid || f == Cell::kInterface;
       return a;
     };
-    for (int k = 0; k < steps; k += 2) {
+    for (int k = 0; k < steps; k += window_) {
       const long long before = active();
       const auto t0 = Clock::now();
       const double c0 = cpu_seconds();
@@ -144,11 +154,12 @@ class DamCase {
         }
       }
       if (!gs_.empty()) solver_.set_grains(gs_);  // one coupling window
-      solver_.advance(2);
+      solver_.advance(window_);
+      if (window_ == 1 && g_inspect && solver_.inspect().divergence) std::printf("diverged\n");
       seconds_ += seconds_since(t0);
       cpu_ += cpu_seconds() - c0;
-      active_ += before + active();
-      steps_ += 2;
+      active_ += (before + active()) * window_ / 2;
+      steps_ += window_;
     }
   }
 
@@ -173,6 +184,7 @@ class DamCase {
   }
 
   char which_;
+  int window_;  // steps per coupling window
   Solver solver_;
   std::vector<GrainState> gs_;
   std::vector<Vec3> drift_;
@@ -194,13 +206,14 @@ int main(int argc, char** argv) {
       thread_counts = {std::atoi(argv[++i])};
     if (std::strcmp(argv[i], "--box") == 0 && i + 1 < argc) box_arg = std::atoi(argv[++i]);
     if (std::strcmp(argv[i], "--dam-steps") == 0 && i + 1 < argc) dam_arg = std::atoi(argv[++i]);
+    if (std::strcmp(argv[i], "--no-inspect") == 0) g_inspect = false;
   }
   const int box_n = box_arg > 0 ? box_arg : (quick ? 64 : 128);
   const int dam_steps = dam_arg > 0 ? dam_arg : (quick ? 5 : 60);
   // About 30 M cell updates (a), whatever the box size.
   const int box_steps = std::max(5, int((quick ? 6e6 : 3e7) / (box_n * box_n * (box_n / 2))));
-  std::printf("# lbm_bench: D3Q19 double; (a) AA pattern on one array (in place), (b)-(d) pull\n");
-  std::printf("# scheme with two arrays; bytes per cell update: 19 loads + 19 stores of 8 B =\n");
+  std::printf("# lbm_bench: D3Q19 double; AA pattern on one array (in place), (e) also two\n");
+  std::printf("# arrays (pull scheme); bytes per cell update: 19 loads + 19 stores of 8 B =\n");
   std::printf("# 304 B (STREAM counting; AA stores into the lines it loaded);\n");
   std::printf("# roofline MLUPS = triad GB/s / 304 B\n");
   std::printf("# \"per CPU s\": cell updates / CPU time of all threads (one core's rate)\n");
@@ -224,15 +237,32 @@ int main(int argc, char** argv) {
     // speed (a shared host) affects them alike and the ratios (c)/(b), (d)/(b) are taken over
     // the same minutes. Each case runs its own dam break from the same start.
     std::vector<std::unique_ptr<DamCase>> cases;
-    for (const char which : {'b', 'c', 'd'})
-      if (!only || only == which) cases.push_back(std::make_unique<DamCase>(which));
+    for (const char which : {'b', 'c', 'd', 'e', 'f'})
+      if (!only || only == which || (only == 'e' && which == 'f'))
+        cases.push_back(std::make_unique<DamCase>(which));
     constexpr int kChunk = 10;
     for (int done = 0; done < dam_steps; done += kChunk)
       for (auto& dc : cases) dc->run(std::min(kChunk, dam_steps - done));
-    double b_mlups = 0, b_cpu = 0;
+    double b_mlups = 0, b_cpu = 0, e_mlups = 0, e_cpu = 0;
     for (const auto& dc : cases) {
       const Result r = dc->result();
       const char which = dc->which();
+      if (which == 'e') {
+        e_mlups = r.mlups;
+        e_cpu = r.mlups_cpu;
+        std::printf(
+            "  (e) (c) in 1-step windows + inspect, in place : %7.1f MLUPS, %.1f per CPU s\n",
+            r.mlups, r.mlups_cpu);
+        continue;
+      }
+      if (which == 'f') {
+        std::printf("      the same between two arrays             : %7.1f MLUPS, %.1f per CPU s",
+                    r.mlups, r.mlups_cpu);
+        if (e_mlups > 0)
+          std::printf(" (in place %.2fx, per CPU s %.2fx)", e_mlups / r.mlups, e_cpu / r.mlups_cpu);
+        std::printf("\n");
+        continue;
+      }
       if (which == 'b') {
         b_mlups = r.mlups;
         b_cpu = r.mlups_cpu;

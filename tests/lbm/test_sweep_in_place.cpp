@@ -22,6 +22,7 @@ namespace {
 struct Outcome {
   State state;
   std::vector<GrainLoad> loads;
+  std::vector<Diagnostics> series;  // inspect() after every call (one step per call)
 };
 
 // How the steps are taken: in place in one advance() call, in place one step per call (every
@@ -36,10 +37,24 @@ Outcome run(const State& init, const ModelSpec& spec, std::span<const GrainState
   s.allow_in_place(way != Way::kTwoArrays);
   if (way == Way::kOneCall) {
     s.advance(steps);
-  } else {
-    for (int k = 0; k < steps; ++k) s.advance(1);
+    return {s.state(), s.window_loads(), {}};
   }
-  return {s.state(), s.window_loads()};
+  std::vector<Diagnostics> series;
+  for (int k = 0; k < steps; ++k) {
+    s.advance(1);
+    series.push_back(s.inspect().diagnostics);  // half the time in the pushed layout
+  }
+  return {s.state(), s.window_loads(), series};
+}
+
+bool same_diagnostics(const Diagnostics& a, const Diagnostics& b) {
+  auto eq = [](double u, double v) { return std::memcmp(&u, &v, sizeof(double)) == 0; };
+  return a.step == b.step && eq(a.fluid_mass, b.fluid_mass) && eq(a.momentum.x, b.momentum.x) &&
+         eq(a.momentum.y, b.momentum.y) && eq(a.momentum.z, b.momentum.z) &&
+         eq(a.kinetic_energy, b.kinetic_energy) && eq(a.max_lattice_speed, b.max_lattice_speed) &&
+         eq(a.outflow_mass, b.outflow_mass) && a.clamp_low == b.clamp_low &&
+         a.clamp_high == b.clamp_high && a.liquid_cells == b.liquid_cells &&
+         a.interface_cells == b.interface_cells;
 }
 
 void expect_same(const Outcome& a, const Outcome& b) {
@@ -64,19 +79,13 @@ Outcome expect_in_place_same(const State& init, const ModelSpec& spec,
   }
   {
     SCOPED_TRACE("one step per advance() call");
-    expect_same(run(init, spec, grains, steps, Way::kStepByStep), ref);
+    const Outcome o = run(init, spec, grains, steps, Way::kStepByStep);
+    expect_same(o, ref);
+    EXPECT_EQ(o.series.size(), ref.series.size());
+    for (std::size_t k = 0; k < std::min(o.series.size(), ref.series.size()); ++k)
+      EXPECT_TRUE(same_diagnostics(o.series[k], ref.series[k])) << "after step " << k + 1;
   }
   return ref;
-}
-
-bool same_diagnostics(const Diagnostics& a, const Diagnostics& b) {
-  auto eq = [](double u, double v) { return std::memcmp(&u, &v, sizeof(double)) == 0; };
-  return a.step == b.step && eq(a.fluid_mass, b.fluid_mass) && eq(a.momentum.x, b.momentum.x) &&
-         eq(a.momentum.y, b.momentum.y) && eq(a.momentum.z, b.momentum.z) &&
-         eq(a.kinetic_energy, b.kinetic_energy) && eq(a.max_lattice_speed, b.max_lattice_speed) &&
-         eq(a.outflow_mass, b.outflow_mass) && a.clamp_low == b.clamp_low &&
-         a.clamp_high == b.clamp_high && a.liquid_cells == b.liquid_cells &&
-         a.interface_cells == b.interface_cells;
 }
 
 // Cells of each kind in a state (to show a scene exercises what it is meant to).
@@ -266,7 +275,7 @@ TEST(lbm_InPlace, ChannelWithWallsOutflowGrainsAndCallSplitsEqualsTwoArraySteps)
       EXPECT_EQ(std::memcmp(la.data(), lb.data(), la.size() * sizeof(GrainLoad)), 0);
     }
     EXPECT_GT(half_way, 5);  // the readers met the pushed layout (not a tolerance)
-    expect_same({a.state(), a.window_loads()}, {b.state(), b.window_loads()});
+    expect_same({a.state(), a.window_loads(), {}}, {b.state(), b.window_loads(), {}});
     // Guards as above (measured: outflow 37.8, 596 interface cells, 4292 wall cells).
     EXPECT_GT(a.state().outflow_mass, 0.5);
     EXPECT_GT(count(a.state(), Cell::kInterface), 100);
