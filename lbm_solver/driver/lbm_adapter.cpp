@@ -55,7 +55,13 @@ class LbmSolver : public participant::Solver {
                                      fluid.number("max_speed"), fluid.number("mach_max"),
                                      solver_->units().dx())};
     with_grains_ = ctx.coupled("lbm-dem");
-    retention_x_ = scene::retention_x(ctx.scene.root());
+    if (const auto x = scene::retention_x(ctx.scene.root())) {
+      // The cells whose centres lie upstream of the plane x = x: centre of cell i at i + 1/2.
+      const Grid& g = solver_->grid();
+      const double cut = (*x - g.origin.x) / g.dx - 0.5;
+      retention_cut_ = std::clamp(static_cast<int>(std::ceil(cut)), 0, g.nx);
+      with_retention_ = true;
+    }
     output_dir_ = ctx.output_dir;
     log::info(fmt::format("lbm: time step {:.6g} s set by {}; kernel {}", step_.dt, step_.criterion,
                           solver_->kernel() == Kernel::kPlainBox ? "plain box" : "general"));
@@ -75,7 +81,7 @@ class LbmSolver : public participant::Solver {
     if (in.has_grains) set_grains(in.grains);
     s.advance(static_cast<int>(iv.steps));
     // One pass over the lattice per window: the divergence check and the figures for report().
-    Inspection look = s.inspect(limits_);
+    Inspection look = s.inspect(limits_, retention_cut_);
     if (look.divergence) throw SolverError(look.divergence->message, look.divergence->criterion);
     last_ = look.diagnostics;
     if (with_grains_) {
@@ -88,7 +94,7 @@ class LbmSolver : public participant::Solver {
 
   participant::Diagnostics report() override {
     const Lattice& s = *solver_;
-    if (!last_) last_ = s.diagnostics();  // before the first window
+    if (!last_) last_ = s.diagnostics(retention_cut_);  // before the first window
     const Diagnostics& d = *last_;
     const double ref = s.units().mass_to_si(s.reference_mass());
     const double v = s.units().dx() / s.units().dt();
@@ -106,7 +112,8 @@ class LbmSolver : public participant::Solver {
                                        {"liquid_cells", static_cast<double>(d.liquid_cells)},
                                        {"interface_cells", static_cast<double>(d.interface_cells)}};
     if (with_grains_) f["unresolved_grains"] = static_cast<double>(unresolved_);
-    if (retention_x_) f["retained_fluid_mass"] = retained_mass(*retention_x_);
+    // The fluid upstream of the retention plane (scene::retention_x), summed by inspect().
+    if (with_retention_) f["retained_fluid_mass"] = d.mass_upstream;
     return {step_, f};
   }
 
@@ -212,28 +219,6 @@ class LbmSolver : public participant::Solver {
     }
   }
 
-  // Fluid mass [kg] in the cells whose centres lie upstream of the plane x = x_cut.
-  double retained_mass(double x_cut) const {
-    const Lattice& s = *solver_;  // per-cell reads: state() may change the layout of f
-    const Grid& g = s.grid();
-    const std::vector<Cell>& flag = s.flags();
-    const double cut = (x_cut - g.origin.x) / g.dx - 0.5;  // centre of cell i at i + 1/2
-    const int nx = std::clamp(static_cast<int>(std::ceil(cut)), 0, g.nx);
-    double m = 0, f[kQ];
-    for (int z = 0; z < g.nz; ++z)
-      for (int y = 0; y < g.ny; ++y)
-        for (int x = 0; x < nx; ++x) {
-          const std::size_t i = g.index(x, y, z);
-          if (flag[i] == Cell::kInterface) {
-            m += s.masses()[i];
-          } else if (flag[i] == Cell::kLiquid) {
-            s.distributions(x, y, z, f);
-            for (int q = 0; q < kQ; ++q) m += f[q];
-          }
-        }
-    return solver_->units().mass_to_si(m);
-  }
-
   void fill_loads(data::GrainLoads& out) const {
     const std::vector<GrainLoad> loads = solver_->window_loads();
     out.resize(loads.size());
@@ -257,7 +242,8 @@ class LbmSolver : public participant::Solver {
   DivergenceLimits limits_;
   Vec3 gravity_;
   bool with_grains_ = false, warned_unresolved_ = false;
-  std::optional<double> retention_x_;
+  bool with_retention_ = false;
+  int retention_cut_ = 0;  // the cells x < retention_cut_ lie upstream of the retention plane
   std::string output_dir_;
   std::vector<GrainState> grains_;
   std::vector<double> covered_mass_;

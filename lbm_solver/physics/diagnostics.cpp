@@ -125,7 +125,7 @@ double lattice_mass(const State& s, bool pushed) {
 }
 
 Inspection inspect(const State& s, const LatticeModel& m, const Units& un, double reference_mass,
-                   const DivergenceLimits& lim, bool pushed) {
+                   const DivergenceLimits& lim, bool pushed, int x_cut) {
   Inspection out;
   Diagnostics& d = out.diagnostics;
   d.step = s.step;
@@ -151,7 +151,7 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
   // Plane by plane (in parallel), each summed in cell order, the planes then in order: the
   // same figures for any thread count.
   struct Sums {
-    double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax2 = 0;
+    double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax2 = 0, upstream = 0;
     std::int64_t liquid = 0, interface = 0;
   };
   struct Plane : Sums {
@@ -212,6 +212,7 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
           }
           const double cm = fl[x] == Cell::kInterface ? s.mass[i] : rho[x];
           sum.mass += cm;
+          if (x < x_cut) sum.upstream += cm;
           sum.p[0] += cm * u0[x];
           sum.p[1] += cm * u1[x];
           sum.p[2] += cm * u2[x];
@@ -221,6 +222,7 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
         }
       }
       pl.mass = sum.mass;
+      pl.upstream = sum.upstream;
       for (int a = 0; a < 3; ++a) pl.p[a] = sum.p[a];
       pl.ke = sum.ke;
       pl.umax2 = sum.umax2;
@@ -228,10 +230,11 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
       pl.interface = sum.interface;
     }
   }
-  double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax2 = 0;
+  double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax2 = 0, upstream = 0;
   for (const Plane& pl : planes) {
     if (pl.bad < n) return report(pl.criterion, pl.bad, pl.detail);
     mass += pl.mass;
+    upstream += pl.upstream;
     for (int a = 0; a < 3; ++a) p[a] += pl.p[a];
     ke += pl.ke;
     umax2 = std::max(umax2, pl.umax2);
@@ -239,6 +242,7 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
     d.interface_cells += pl.interface;
   }
   d.fluid_mass = un.mass_to_si(mass);
+  d.mass_upstream = un.mass_to_si(upstream);
   const double vs = un.dx() / un.dt();
   d.momentum = {un.mass_to_si(p[0]) * vs, un.mass_to_si(p[1]) * vs, un.mass_to_si(p[2]) * vs};
   d.kinetic_energy = un.mass_to_si(ke) * vs * vs;
@@ -256,12 +260,13 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
   return out;
 }
 
-Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& un, bool pushed) {
+Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& un, bool pushed,
+                     int x_cut) {
   DivergenceLimits none;
   none.max_lattice_speed = std::numeric_limits<double>::infinity();
   none.max_relative_mass_drift = std::numeric_limits<double>::infinity();
   // (No drift check, so the reference mass is not needed: 1 avoids a second pass.)
-  return inspect(s, m, un, 1.0, none, pushed).diagnostics;
+  return inspect(s, m, un, 1.0, none, pushed, x_cut).diagnostics;
 }
 
 std::optional<Divergence> check_divergence(const State& s, const LatticeModel& m,

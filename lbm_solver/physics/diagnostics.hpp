@@ -20,12 +20,16 @@ struct Diagnostics {
   double outflow_mass = 0;  // [kg], cumulative
   std::uint64_t clamp_low = 0, clamp_high = 0;
   std::int64_t liquid_cells = 0, interface_cells = 0;
+  // [kg] in the cells x < x_cut (lattice index) of the call, e.g. the fluid upstream of a
+  // barrier (0 when x_cut is 0).
+  double mass_upstream = 0;
 };
 
 // Velocities are the physical u = (sum f c - rho g / 2) / rho of the stored post-collision f
 // (grain forcing is not subtracted, so inside grains this is approximate).
 // pushed: f in the pushed layout (state.hpp, f_index), as Solver may leave it between calls.
-Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& u, bool pushed = false);
+Diagnostics diagnose(const State& s, const LatticeModel& m, const Units& u, bool pushed = false,
+                     int x_cut = 0);
 
 struct DivergenceLimits {
   double max_lattice_speed = 0.35;  // ~ Mach 0.6
@@ -51,7 +55,7 @@ struct Inspection {
   std::optional<Divergence> divergence;
 };
 Inspection inspect(const State& s, const LatticeModel& m, const Units& u, double reference_mass,
-                   const DivergenceLimits& lim, bool pushed = false);
+                   const DivergenceLimits& lim, bool pushed = false, int x_cut = 0);
 
 // Lattice fluid mass: density of liquid cells plus tracked mass of interface cells.
 double lattice_mass(const State& s, bool pushed = false);

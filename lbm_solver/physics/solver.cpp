@@ -78,7 +78,7 @@ void Solver::take_snapshot(bool pushed) {
   // cells next to outflow cells. Entries of an older call only cost a gather.)
   if (carry_)
     for (std::size_t c : conversion_.changed) snap_of_cell_[c] = -1;
-  const std::size_t count = cells.size(), old_count = snap_cells_.size();
+  const std::size_t count = cells.size();
   snap_old_.resize(count);
   for (std::size_t k = 0; k < count; ++k) snap_old_[k] = carry_ ? snap_of_cell_[cells[k]] : -1;
   for (std::size_t c : snap_cells_) snap_of_cell_[c] = -1;
@@ -89,24 +89,23 @@ void Solver::take_snapshot(bool pushed) {
     snap_of_cell_[snap_cells_[k]] = std::int32_t(k);
     if (snap_old_[k] < 0) snap_gather_.push_back(k);
   }
-  for (int q = 0; q < kQ; ++q) {
-    double* out = snap_.data() + std::size_t(q) * count;
-    const double* kept = snap_next_.data() + std::size_t(q) * old_count;
-    for (std::size_t k = 0; k < count; ++k)
-      if (snap_old_[k] >= 0) out[k] = kept[snap_old_[k]];
-  }
+  // (Cell-major, snap_[k * kQ + q]: the sweep reads and writes a cell's 19 values together.)
+  for (std::size_t k = 0; k < count; ++k)
+    if (snap_old_[k] >= 0)
+      std::memcpy(snap_.data() + k * kQ, snap_next_.data() + std::size_t(snap_old_[k]) * kQ,
+                  sizeof(double) * kQ);
   snap_next_.resize(count * kQ);
   // Gathered direction by direction (cell by cell, the 19 arrays made it latency-bound), the
   // cells prefetched ahead so that their misses overlap.
   const double* f = state_.f.data();
   for (int q = 0; q < kQ; ++q) {
-    double* out = snap_.data() + std::size_t(q) * count;
+    double* out = snap_.data() + q;
     auto at = [&](std::size_t k) { return f_index(g, pushed, q, snap_cells_[k]); };
     constexpr std::size_t kAhead = 8;
     const std::size_t m = snap_gather_.size();
     for (std::size_t j = 0; j < m; ++j) {
       if (j + kAhead < m) __builtin_prefetch(f + at(snap_gather_[j + kAhead]));
-      out[snap_gather_[j]] = f[at(snap_gather_[j])];
+      out[snap_gather_[j] * kQ] = f[at(snap_gather_[j])];
     }
   }
 }

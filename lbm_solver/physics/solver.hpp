@@ -71,11 +71,14 @@ class Solver {
   // The cells the current grains cover (set by set_grains).
   const GrainMap& grain_map() const { return map_; }
 
-  Diagnostics diagnostics() const { return diagnose(state_, model_, units_, pushed_); }
+  // x_cut: Diagnostics::mass_upstream sums the cells x < x_cut (lattice index).
+  Diagnostics diagnostics(int x_cut = 0) const {
+    return diagnose(state_, model_, units_, pushed_, x_cut);
+  }
   std::optional<Divergence> check(const DivergenceLimits& lim = {}) const;
   // diagnostics() and check() in one pass (the drivers' per-window call).
-  Inspection inspect(const DivergenceLimits& lim = {}) const {
-    return lbm::inspect(state_, model_, units_, reference_mass_, lim, pushed_);
+  Inspection inspect(const DivergenceLimits& lim = {}, int x_cut = 0) const {
+    return lbm::inspect(state_, model_, units_, reference_mass_, lim, pushed_, x_cut);
   }
   double reference_mass() const { return reference_mass_; }
 
@@ -102,7 +105,7 @@ class Solver {
   // fluid cells next to outflow cells), per cell the snapshot index or -1, and the values.
   std::vector<std::size_t> near_outflow_, snap_cells_;
   std::vector<std::int32_t> snap_of_cell_;
-  std::vector<double> snap_;  // snap_[q * count + k]
+  std::vector<double> snap_;  // snap_[k * kQ + q]
   // snap_next_: the cells' post-collision values from the last in-place sweep (valid if carry_).
   std::vector<double> snap_next_;
   std::vector<std::int32_t> snap_old_;

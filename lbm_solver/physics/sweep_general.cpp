@@ -98,7 +98,7 @@ void sweep_impl(SweepInput& in) {
     auto from_snapshot = [&] {
       const std::int32_t k = snap_k = in.snap_of_cell[idx];
       if (k < 0) return;
-      for (int q = 0; q < kQ; ++q) fo_buf[q] = in.snap[std::size_t(q) * in.snap_count + k];
+      for (int q = 0; q < kQ; ++q) fo_buf[q] = in.snap[std::size_t(k) * kQ + q];
       fo = fo_buf;
     };
     if constexpr (!kAa) {
@@ -187,7 +187,7 @@ void sweep_impl(SweepInput& in) {
   // tgt (kPush only): where each post-collision value goes.
   // snap_k >= 0 (in place): the values are also kept for the next step's snapshot.
   auto keep = [&](std::int32_t snap_k, int q, double v) {
-    if (kAa && snap_k >= 0) in.snap_next[std::size_t(q) * in.snap_count + snap_k] = v;
+    if (kAa && snap_k >= 0) in.snap_next[std::size_t(snap_k) * kQ + q] = v;
   };
   auto collide_scalar = [&](std::size_t idx, const std::size_t* tgt, double* f, double dm,
                             bool interface, std::int32_t snap_k, std::uint64_t& n_low,

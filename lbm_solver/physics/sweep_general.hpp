@@ -57,13 +57,14 @@ struct SweepInput {
   const Vec3* slot_velocity = nullptr;       // rigid-body velocity at each slot's cell (lattice)
   Vec3* slot_force = nullptr;                // out: IBM force density on the fluid per slot
   double* row_outflow = nullptr;             // size ny*nz
-  // In place only: per cell the index k of its snapshot or -1; snap[q * snap_count + k] is the
-  // cell's own post-collision f_q of the previous step. Required for interface cells and for
-  // liquid or interface cells next to outflow cells.
+  // In place only: per cell the index k of its snapshot or -1; snap[k * kQ + q] is the cell's
+  // own post-collision f_q of the previous step (cell-major: a cell's 19 values in three cache
+  // lines). Required for interface cells and for liquid or interface cells next to outflow
+  // cells.
   const std::int32_t* snap_of_cell = nullptr;
   const double* snap = nullptr;
   std::size_t snap_count = 0;
-  // Out (in place): snap_next[q * snap_count + k] receives the post-collision f_q of the cell
+  // Out (in place): snap_next[k * kQ + q] receives the post-collision f_q of the cell
   // with snapshot index k (the next step's snapshot of the cells that keep one).
   double* snap_next = nullptr;
   std::uint64_t in_place_violations = 0;  // out: in place, liquid cells found touching gas

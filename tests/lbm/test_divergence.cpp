@@ -62,7 +62,8 @@ TEST(lbm_Divergence, SpeedAndNegativeDensityAndMassDrift) {
   EXPECT_EQ(d->criterion, "mass drift");
 }
 
-// The per-window figures against a plain cell-by-cell sum over the state (lattice units, so the
+// The per-window figures (with the mass upstream of x = 8) against a plain cell-by-cell sum over
+// the state (lattice units, so the
 // SI figures are the lattice ones), on a free-surface dam break with walls, 1 and 2 threads.
 // inspect() sums plane by plane and then the planes: the grouping differs from one running sum,
 // so the sums agree to rounding, ~1e-16 per added cell over ~2e4 cells: 1e-11 relative. The
@@ -78,8 +79,9 @@ TEST(lbm_Divergence, InspectionFiguresEqualACellByCellSum) {
   s.advance(40);
   const State& st = s.state();
   const Grid& g = st.grid;
-  double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax = 0;
+  double mass = 0, p[3] = {0, 0, 0}, ke = 0, umax = 0, upstream = 0;
   std::int64_t liquid = 0, interface = 0;
+  const int cut = 8;  // inside the column (14 cells wide at the start)
   for (std::size_t i = 0; i < g.cells(); ++i) {
     if (st.flag[i] != Cell::kLiquid && st.flag[i] != Cell::kInterface) continue;
     double f[kQ], rho, j[3];
@@ -92,6 +94,7 @@ TEST(lbm_Divergence, InspectionFiguresEqualACellByCellSum) {
     }
     const double cm = st.flag[i] == Cell::kInterface ? st.mass[i] : rho;
     mass += cm;
+    if (int(i % std::size_t(g.nx)) < cut) upstream += cm;
     for (int a = 0; a < 3; ++a) p[a] += cm * u[a];
     ke += 0.5 * cm * u2;
     umax = std::max(umax, std::sqrt(u2));
@@ -100,10 +103,14 @@ TEST(lbm_Divergence, InspectionFiguresEqualACellByCellSum) {
   ASSERT_GT(interface, 100);
   ASSERT_GT(umax, 1e-3);  // the column moves
   omp_set_num_threads(1);
-  const Diagnostics one = s.inspect().diagnostics;
+  const Diagnostics one = s.inspect({}, cut).diagnostics;
   omp_set_num_threads(2);
-  const Diagnostics d = s.inspect().diagnostics;
+  const Diagnostics d = s.inspect({}, cut).diagnostics;
   EXPECT_NEAR(d.fluid_mass, mass, 1e-11 * mass);
+  ASSERT_GT(upstream, 0.2 * mass);  // the cut splits the fluid
+  ASSERT_LT(upstream, 0.8 * mass);
+  EXPECT_NEAR(d.mass_upstream, upstream, 1e-11 * mass);
+  EXPECT_EQ(s.diagnostics().mass_upstream, 0.0);  // no cut
   const double pn = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
   EXPECT_NEAR(d.momentum.x, p[0], 1e-11 * pn);
   EXPECT_NEAR(d.momentum.y, p[1], 1e-11 * pn);
