@@ -16,11 +16,14 @@ bool fluid(Cell c) {
   return c == Cell::kLiquid || c == Cell::kInterface;
 }
 
-// The cells [lo, hi) of the next row in memory, which is most often the next one with fluid
-// (rows are short runs of 19 streams each, too short for the hardware prefetcher: measured
-// ~10 % off an inspection of the dam break of lbm_bench). A hint: may point past the arrays.
-void prefetch_next_row(const double* next, int lo, int hi) {
-  for (int x = lo; x < hi; x += 8) __builtin_prefetch(next + x);
+// The cells [lo, hi) of the next row in memory (row + nx of f), which is most often the next
+// one with fluid (rows are short runs of 19 streams each, too short for the hardware
+// prefetcher: measured ~10 % off an inspection of the dam break of lbm_bench); none past the
+// end of f.
+void prefetch_next_row(const std::vector<double>& f, std::size_t row, int nx, int lo, int hi) {
+  const std::size_t next = row + std::size_t(nx);
+  if (next + std::size_t(hi) > f.size()) return;
+  for (int x = lo; x < hi; x += 8) __builtin_prefetch(f.data() + next + x);
 }
 
 // Cells [lo, hi) of row (y, z): their post-collision values in either layout into
@@ -38,15 +41,16 @@ void gather_row(const State& s, bool pushed, int y, int z, int lo, int hi, doubl
     const bool inside_y = yy >= 0 && yy < g.ny, inside_z = zz >= 0 && zz < g.nz;
     if (!pushed || q == 0 || (!inside_y && !g.periodic[1]) || (!inside_z && !g.periodic[2])) {
       // The usual layout, or beyond a closed y or z face.
-      prefetch_next_row(own + nx, lo, hi);
+      prefetch_next_row(s.f, std::size_t(q) * fs + row, nx, lo, hi);
       std::memcpy(out + lo, own + lo, sizeof(double) * std::size_t(hi - lo));
       continue;
     }
     yy = wrap(yy, g.ny);
     zz = wrap(zz, g.nz);
-    const double* src = f + std::size_t(opposite(q)) * fs + g.index(0, yy, zz);
+    const std::size_t src_row = std::size_t(opposite(q)) * fs + g.index(0, yy, zz);
+    const double* src = f + src_row;
     const int cx = kC[q][0];
-    prefetch_next_row(src + nx + cx, lo, hi);
+    prefetch_next_row(s.f, src_row, nx, lo, hi);
     const int a = std::max(lo, cx < 0 ? 1 : 0), b = std::min(hi, cx > 0 ? nx - 1 : nx);
     for (int x = a; x < b; ++x) out[x] = src[x + cx];
     const int end = cx < 0 ? 0 : nx - 1;  // the row end whose neighbour lies across the x face
