@@ -109,22 +109,18 @@ void row_moments(const double* buf, int lo, int hi, const LatticeModel& m, RowMo
 }  // namespace
 
 // Liquid cells carry their density, interface cells their tracked mass.
-double lattice_mass(const State& s, bool pushed) {
-  const Grid& g = s.grid;
-  double mass = 0, f[kQ];
-  for (int z = 0; z < g.nz; ++z)
-    for (int y = 0; y < g.ny; ++y)
-      for (int x = 0; x < g.nx; ++x) {
-        const std::size_t i = g.index(x, y, z);
-        if (s.flag[i] == Cell::kInterface) {
-          mass += s.mass[i];
-        } else if (s.flag[i] == Cell::kLiquid) {
-          load_cell(s, pushed, x, y, z, f);
-          double r = 0;
-          for (int q = 0; q < kQ; ++q) r += f[q];
-          mass += r;
-        }
-      }
+double lattice_mass(const State& s) {
+  const std::size_t fs = s.grid.stride();
+  double mass = 0;
+  for (std::size_t i = 0; i < s.grid.cells(); ++i) {
+    if (s.flag[i] == Cell::kInterface) {
+      mass += s.mass[i];
+    } else if (s.flag[i] == Cell::kLiquid) {
+      double r = 0;
+      for (int q = 0; q < kQ; ++q) r += s.f[q * fs + i];
+      mass += r;
+    }
+  }
   return mass;
 }
 

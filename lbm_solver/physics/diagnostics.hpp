@@ -58,6 +58,6 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& u, double
                    const DivergenceLimits& lim, bool pushed = false, int x_cut = 0);
 
 // Lattice fluid mass: density of liquid cells plus tracked mass of interface cells.
-double lattice_mass(const State& s, bool pushed = false);
+double lattice_mass(const State& s);  // (the usual layout: Solver::state())
 
 }  // namespace dfb::lbm
