@@ -138,14 +138,18 @@ void merge_droplets(State& s, std::vector<double>& other, std::vector<double>& r
         s.flag[c] = Cell::kGas;
         s.mass[c] = 0.0;
         s.fill[c] = 0.0;
-        for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, c)] = other[q * fs + c] = 0.0;
+        std::size_t at[kQ];
+        f_slots(g, pushed, c, at);
+        for (int q = 0; q < kQ; ++q) s.f[at[q]] = other[q * fs + c] = 0.0;
         sc.gone.push_back(c);
         ++cnt.droplet_cells_merged;
       } else {
         const double u[3] = {-0.5 * m.g[0], -0.5 * m.g[1], -0.5 * m.g[2]};  // post-collision
         double feq[kQ];
         equilibrium(rho[c], u, feq);
-        for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, c)] = feq[q];
+        std::size_t at[kQ];
+        f_slots(g, pushed, c, at);
+        for (int q = 0; q < kQ; ++q) s.f[at[q]] = feq[q];
         sc.changed.push_back(c);
         ++cnt.droplet_cells_stopped;
       }
@@ -224,7 +228,9 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
       const Cell c = s.flag[nb];
       if ((c != Cell::kLiquid && c != Cell::kInterface) || mark[nb] == kNewInterface) return;
       double fc[kQ], r, j[3];
-      for (int q = 0; q < kQ; ++q) fc[q] = s.f[f_index(g, pushed, q, nb)];
+      std::size_t at[kQ];
+      f_slots(g, pushed, nb, at);
+      for (int q = 0; q < kQ; ++q) fc[q] = s.f[at[q]];
       moments(fc, r, j);
       rs += r;
       for (int a = 0; a < 3; ++a) us[a] += j[a] / r - 0.5 * m.g[a];  // post-collision f
@@ -235,7 +241,9 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
                          cnt_nb ? us[2] / cnt_nb : 0.0};
     double feq[kQ];
     equilibrium(r, u, feq);
-    for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, i)] = feq[q];
+    std::size_t at[kQ];
+    f_slots(g, pushed, i, at);
+    for (int q = 0; q < kQ; ++q) s.f[at[q]] = feq[q];
     sc.changed.push_back(i);
     s.flag[i] = Cell::kInterface;
     s.mass[i] = 0.0;
@@ -287,12 +295,15 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
         if (s.flag[nb] == Cell::kLiquid && mark[nb] == kNone) liq.push_back(nb);
       });
       const double share = excess / double(liq.size() + 1);
-      for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, i)] += kW[q] * share;
+      std::size_t at[kQ];
+      f_slots(g, pushed, i, at);
+      for (int q = 0; q < kQ; ++q) s.f[at[q]] += kW[q] * share;
       sc.changed.push_back(i);
       rho[i] += share;
       s.mass[i] = rho[i];
       for (std::size_t nb : liq) {
-        for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, nb)] += kW[q] * share;
+        f_slots(g, pushed, nb, at);
+        for (int q = 0; q < kQ; ++q) s.f[at[q]] += kW[q] * share;
         sc.changed.push_back(nb);
         rho[nb] += share;
         s.mass[nb] += share;
@@ -308,7 +319,9 @@ ConversionCounts convert_cells(State& s, std::vector<double>& other, std::vector
     s.flag[i] = Cell::kGas;
     s.mass[i] = 0.0;
     s.fill[i] = 0.0;
-    for (int q = 0; q < kQ; ++q) s.f[f_index(g, pushed, q, i)] = other[q * fs + i] = 0.0;
+    std::size_t at[kQ];
+    f_slots(g, pushed, i, at);
+    for (int q = 0; q < kQ; ++q) s.f[at[q]] = other[q * fs + i] = 0.0;
     sc.gone.push_back(i);
     ++cnt.to_gas;
   }

@@ -32,29 +32,40 @@ std::size_t f_index(const Grid& g, bool pushed, int q, int x, int y, int z) {
 }
 
 namespace {
-bool fluid(Cell c) {
-  return c == Cell::kLiquid || c == Cell::kInterface;
-}
-}  // namespace
 
-void load_cell(const State& s, bool pushed, int x, int y, int z, double out[kQ]) {
-  const Grid& g = s.grid;
-  const std::size_t fs = g.stride(), i = g.index(x, y, z);
-  const double* f = s.f.data();
+// f_slots of cell (x, y, z) with index i.
+void slots_at(const Grid& g, bool pushed, int x, int y, int z, std::size_t i, std::size_t at[kQ]) {
+  const std::size_t fs = g.stride();
   if (!pushed) {
-    for (int q = 0; q < kQ; ++q) out[q] = f[std::size_t(q) * fs + i];
+    for (int q = 0; q < kQ; ++q) at[q] = std::size_t(q) * fs + i;
     return;
   }
   if (x > 0 && x + 1 < g.nx && y > 0 && y + 1 < g.ny && z > 0 && z + 1 < g.nz) {
     // Inside: all 18 neighbours exist, none across a face.
     const std::ptrdiff_t sy = g.nx, sz = std::ptrdiff_t(g.nx) * g.ny;
-    out[0] = f[i];
+    at[0] = i;
     for (int q = 1; q < kQ; ++q)
-      out[q] = f[std::ptrdiff_t(opposite(q)) * std::ptrdiff_t(fs) + std::ptrdiff_t(i) + kC[q][0] +
-                 kC[q][1] * sy + kC[q][2] * sz];
+      at[q] = std::size_t(std::ptrdiff_t(opposite(q)) * std::ptrdiff_t(fs) + std::ptrdiff_t(i) +
+                          kC[q][0] + kC[q][1] * sy + kC[q][2] * sz);
     return;
   }
-  for (int q = 0; q < kQ; ++q) out[q] = f[f_index(g, true, q, x, y, z)];
+  for (int q = 0; q < kQ; ++q) at[q] = f_index(g, true, q, x, y, z);
+}
+
+bool fluid(Cell c) {
+  return c == Cell::kLiquid || c == Cell::kInterface;
+}
+}  // namespace
+
+void f_slots(const Grid& g, bool pushed, std::size_t i, std::size_t at[kQ]) {
+  const std::size_t nx = std::size_t(g.nx), ny = std::size_t(g.ny);
+  slots_at(g, pushed, int(i % nx), int(i / nx % ny), int(i / (nx * ny)), i, at);
+}
+
+void load_cell(const State& s, bool pushed, int x, int y, int z, double out[kQ]) {
+  std::size_t at[kQ];
+  slots_at(s.grid, pushed, x, y, z, s.grid.index(x, y, z), at);
+  for (int q = 0; q < kQ; ++q) out[q] = s.f[at[q]];
 }
 
 void unpush(State& s) {
@@ -72,8 +83,10 @@ void unpush(State& s) {
         const std::size_t i = g.index(x, y, z);
         const bool own = fluid(fl[i]);
         if (!own) f[i] = 0.0;
+        std::size_t slot[kQ];
+        slots_at(g, true, x, y, z, i, slot);
         for (int q = 1; q < kQ; ++q) {
-          const std::size_t at = f_index(g, true, q, x, y, z), mine = std::size_t(q) * fs + i;
+          const std::size_t at = slot[q], mine = std::size_t(q) * fs + i;
           if (at == mine) {  // beyond a closed face: in place already
             if (!own) f[mine] = 0.0;
             continue;

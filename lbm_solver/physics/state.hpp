@@ -51,6 +51,8 @@ void validate(const Grid& g);
 std::size_t f_index(const Grid& g, bool pushed, int q, std::size_t i);
 // The same for cell (x, y, z), without dividing.
 std::size_t f_index(const Grid& g, bool pushed, int q, int x, int y, int z);
+// All 19 at once for cell i (its coordinates decoded once): at[q] = f_index(g, pushed, q, i).
+void f_slots(const Grid& g, bool pushed, std::size_t i, std::size_t at[kQ]);
 
 struct State;
 // The 19 post-collision values of cell (x, y, z) in either layout.
