@@ -59,7 +59,8 @@ class LbmSolver : public participant::Solver {
       // The cells whose centres lie upstream of the plane x = x: centre of cell i at i + 1/2.
       const Grid& g = solver_->grid();
       const double cut = (*x - g.origin.x) / g.dx - 0.5;
-      retention_cut_ = std::clamp(static_cast<int>(std::ceil(cut)), 0, g.nx);
+      const double c = std::ceil(cut);  // clamped as a double (a NaN or huge x gives 0 or nx)
+      retention_cut_ = c >= 0 ? static_cast<int>(std::min(c, double(g.nx))) : 0;
       with_retention_ = true;
     }
     output_dir_ = ctx.output_dir;

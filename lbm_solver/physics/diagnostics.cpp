@@ -12,10 +12,6 @@
 namespace dfb::lbm {
 namespace {
 
-bool fluid(Cell c) {
-  return c == Cell::kLiquid || c == Cell::kInterface;
-}
-
 // The cells [lo, hi) of the next row in memory (row + nx of f), which is most often the next
 // one with fluid (rows are short runs of 19 streams each, too short for the hardware
 // prefetcher: measured ~10 % off an inspection of the dam break of lbm_bench); none past the
@@ -181,12 +177,12 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
         if (lo == hi) continue;
         gather_row(s, pushed, y, z, lo, hi, buf.data());
         row_moments(buf.data(), lo, hi, m, r);
-        const double *rho = r.rho(), *u0 = r.u(0), *u1 = r.u(1), *u2 = r.u(2), *usq = r.u2();
+        const double *rho = r.rho(), *u0 = r.u(0), *u1 = r.u(1), *uz = r.u(2), *usq = r.u2();
         for (int x = lo; x < hi; ++x) {
-          if (!fluid(fl[x])) continue;
+          if (!is_fluid(fl[x])) continue;
           const std::size_t i = row + x;
-          // The density is finite exactly if all 19 values are (a NaN or an infinity in any of
-          // them makes the sum NaN or infinite).
+          // A NaN or an infinity among the 19 values makes their sum, the density, NaN or
+          // infinite (so does an overflow of finite values near 1e308: reported alike).
           if (!std::isfinite(rho[x])) {
             fail(i, "NaN", "non-finite distribution");
             break;
@@ -215,7 +211,7 @@ Inspection inspect(const State& s, const LatticeModel& m, const Units& un, doubl
           if (x < x_cut) sum.upstream += cm;
           sum.p[0] += cm * u0[x];
           sum.p[1] += cm * u1[x];
-          sum.p[2] += cm * u2[x];
+          sum.p[2] += cm * uz[x];
           sum.ke += 0.5 * cm * usq[x];
           sum.umax2 = std::max(sum.umax2, usq[x]);
           (fl[x] == Cell::kLiquid ? sum.liquid : sum.interface) += 1;

@@ -1,6 +1,7 @@
 #pragma once
-// Conservation and stability figures of a State, and divergence detection. Sums run serially in
-// cell order, so the figures are identical for any thread count.
+// Conservation and stability figures of a State, and divergence detection. Sums run in cell
+// order within each z plane and then over the planes in order, so the figures are identical for
+// any thread count.
 
 #include <cstdint>
 #include <optional>

@@ -250,7 +250,6 @@ void Solver::step(SweepMode mode) {
   in.fout = in_place ? state_.f.data() : other_.data();
   in.snap_of_cell = snap_of_cell_.data();
   in.snap = snap_.data();
-  in.snap_count = snap_cells_.size();
   in.snap_next = snap_next_.data();
   in.flag = state_.flag.data();
   in.wall_tag = state_.wall_tag.data();

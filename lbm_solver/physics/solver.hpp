@@ -29,8 +29,10 @@ class Solver {
   // The state in the usual layout of f. An advance() with an odd number of in-place steps
   // leaves f in the pushed layout (state.hpp, f_index) for the next call to finish the pair;
   // state() then first brings it back (unpush: one pass over f, no physics changes, the next
-  // step just starts a new pair). Per-window readers use grid(), flags(), masses() and
-  // distributions(), which leave the layout as it is.
+  // step just starts a new pair). Per-window readers use grid(), flags(), masses(),
+  // distributions() and density(), which leave the layout as it is. Take state() anew after
+  // every advance() (a reference kept across one may see the pushed layout), and not from two
+  // threads at once with other calls (it may rewrite f).
   const State& state() const {
     settle();
     return state_;

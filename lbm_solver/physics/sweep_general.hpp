@@ -9,7 +9,7 @@
 //   kPush       first step of an AA pair (Bailey et al. 2009), in place (fin == fout): cell x
 //               pulls f_q from slot q of x - c_q and sends its post-collision f_q to slot opp(q)
 //               of x + c_q (to slot q of x itself beyond a closed face). Afterwards the array is
-//               in the "pushed" layout of FLayout (state.hpp).
+//               in the "pushed" layout (f_index, state.hpp).
 //   kLocal      second step, in place: cell x reads f_q from its own slot opp(q) and writes its
 //               post-collision f_q to its own slot q, which restores the State::f layout.
 //   Each memory location is read and written by one cell only, except the values a cell reads
@@ -63,7 +63,6 @@ struct SweepInput {
   // cells.
   const std::int32_t* snap_of_cell = nullptr;
   const double* snap = nullptr;
-  std::size_t snap_count = 0;
   // Out (in place): snap_next[k * kQ + q] receives the post-collision f_q of the cell
   // with snapshot index k (the next step's snapshot of the cells that keep one).
   double* snap_next = nullptr;

@@ -120,13 +120,14 @@ TEST(lbm_Divergence, InspectionFiguresEqualACellByCellSum) {
   EXPECT_EQ(d.liquid_cells, liquid);
   EXPECT_EQ(d.interface_cells, interface);
   for (double v :
-       {one.fluid_mass - d.fluid_mass, one.momentum.x - d.momentum.x, one.momentum.z - d.momentum.z,
+       {one.fluid_mass - d.fluid_mass, one.mass_upstream - d.mass_upstream,
+        one.momentum.x - d.momentum.x, one.momentum.y - d.momentum.y, one.momentum.z - d.momentum.z,
         one.kinetic_energy - d.kinetic_energy, one.max_lattice_speed - d.max_lattice_speed})
     EXPECT_EQ(v, 0.0);
 }
 
 // The first diverged cell in cell order, whichever thread inspects its plane and in whichever
-// layout the in-place solver left the distributions: NaNs in planes z = 6 and z = 2 (after a
+// layout the in-place solver left the distributions: NaNs in planes z = 10 and z = 2 (after a
 // step in the cells their directions carry them to) are reported at the same cell by the two-array
 // solver and by the in-place one half-way through its pair, on 1 and 2 threads.
 TEST(lbm_Divergence, FirstDivergedCellInEitherLayoutAndAnyThreadCount) {
@@ -134,7 +135,8 @@ TEST(lbm_Divergence, FirstDivergedCellInEitherLayoutAndAnyThreadCount) {
   const LatticeModel m = make_lattice_model(spec);
   State st = full_state(make_grid(32, 32, 16, false, true, false), m);
   ASSERT_GE(st.grid.cells(), kParallelMin);
-  st.f[3 * st.grid.stride() + st.grid.index(20, 9, 6)] = std::numeric_limits<double>::quiet_NaN();
+  // z = 10 lies in the second thread's half of the planes, z = 2 in the first's.
+  st.f[3 * st.grid.stride() + st.grid.index(20, 9, 10)] = std::numeric_limits<double>::quiet_NaN();
   st.f[7 * st.grid.stride() + st.grid.index(5, 30, 2)] = std::numeric_limits<double>::quiet_NaN();
   for (int t = 1; t <= 2; ++t) {
     omp_set_num_threads(t);

@@ -42,7 +42,8 @@ Outcome run(const State& init, const ModelSpec& spec, std::span<const GrainState
   std::vector<Diagnostics> series;
   for (int k = 0; k < steps; ++k) {
     s.advance(1);
-    series.push_back(s.inspect().diagnostics);  // half the time in the pushed layout
+    // Half the time in the pushed layout; with the fluid upstream of the middle of x.
+    series.push_back(s.inspect({}, init.grid.nx / 2).diagnostics);
   }
   return {s.state(), s.window_loads(), series};
 }
@@ -54,7 +55,7 @@ bool same_diagnostics(const Diagnostics& a, const Diagnostics& b) {
          eq(a.kinetic_energy, b.kinetic_energy) && eq(a.max_lattice_speed, b.max_lattice_speed) &&
          eq(a.outflow_mass, b.outflow_mass) && a.clamp_low == b.clamp_low &&
          a.clamp_high == b.clamp_high && a.liquid_cells == b.liquid_cells &&
-         a.interface_cells == b.interface_cells;
+         a.interface_cells == b.interface_cells && eq(a.mass_upstream, b.mass_upstream);
 }
 
 void expect_same(const Outcome& a, const Outcome& b) {
@@ -133,7 +134,7 @@ TEST(lbm_InPlace, FreeSurfaceOutflowEqualsTwoArraySteps) {
 
 // No free surface: a periodic-x duct with an obstacle and a moving lid, Herschel-Bulkley
 // (every cell takes the one-by-one scalar collision) and Bingham with TRT (the vector path),
-// with a grain, run for an odd number of steps (the last one two-array).
+// with a grain, run for an odd number of steps (the last one leaves the pushed layout).
 TEST(lbm_InPlace, WallsMovingLidAndRheologiesEqualTwoArraySteps) {
   for (RheologyKind kind : {RheologyKind::kHerschelBulkley, RheologyKind::kBingham}) {
     ModelSpec spec = lattice_spec(0.6, {2e-5, 0, -1e-5});
@@ -171,6 +172,26 @@ TEST(lbm_InPlace, SmallGridsEqualTwoArraySteps) {
       perturb(init);
       SCOPED_TRACE(testing::Message() << "nx " << nx << " periodic " << per);
       expect_in_place_same(init, spec, {}, 30);
+    }
+}
+
+// Grids one or two cells across in y or z, periodic or closed, and a periodic z: the pushed
+// layout's neighbour of a cell may be the cell itself (one cell across, periodic) or the same
+// neighbour on both sides (two cells). Liquid in x < 3 runs along x under gravity.
+TEST(lbm_InPlace, ThinYAndZGridsEqualTwoArraySteps) {
+  const ModelSpec spec = lattice_spec(0.7, {2e-4, 0, 0});
+  const LatticeModel m = make_lattice_model(spec);
+  const int sizes[][2] = {{1, 6}, {2, 6}, {4, 1}, {4, 2}, {3, 3}};
+  for (const auto& yz : sizes)
+    for (int per = 0; per < 4; ++per) {
+      const int ny = yz[0], nz = yz[1];
+      State init(make_grid(9, ny, nz, false, per & 1, per & 2));
+      fill_region(init, box_region({-1, -1, -1}, {3, double(ny) + 1, double(nz) + 1}));
+      finalize_fluid(init, m, true);
+      perturb(init);
+      SCOPED_TRACE(testing::Message() << "ny " << ny << " nz " << nz << " periodic y/z " << per);
+      ASSERT_GT(count(init, Cell::kInterface), 0);
+      expect_in_place_same(init, spec, {}, 21);
     }
 }
 
