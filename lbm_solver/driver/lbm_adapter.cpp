@@ -61,7 +61,6 @@ class LbmSolver : public participant::Solver {
       const double cut = (*x - g.origin.x) / g.dx - 0.5;
       const double c = std::ceil(cut);  // clamped as a double (a NaN or huge x gives 0 or nx)
       retention_cut_ = c >= 0 ? static_cast<int>(std::min(c, double(g.nx))) : 0;
-      with_retention_ = true;
     }
     output_dir_ = ctx.output_dir;
     log::info(fmt::format("lbm: time step {:.6g} s set by {}; kernel {}", step_.dt, step_.criterion,
@@ -82,7 +81,7 @@ class LbmSolver : public participant::Solver {
     if (in.has_grains) set_grains(in.grains);
     s.advance(static_cast<int>(iv.steps));
     // One pass over the lattice per window: the divergence check and the figures for report().
-    Inspection look = s.inspect(limits_, retention_cut_);
+    Inspection look = s.inspect(limits_, retention_cut_.value_or(0));
     if (look.divergence) throw SolverError(look.divergence->message, look.divergence->criterion);
     last_ = look.diagnostics;
     if (with_grains_) {
@@ -95,7 +94,7 @@ class LbmSolver : public participant::Solver {
 
   participant::Diagnostics report() override {
     const Lattice& s = *solver_;
-    if (!last_) last_ = s.diagnostics(retention_cut_);  // before the first window
+    if (!last_) last_ = s.diagnostics(retention_cut_.value_or(0));  // before the first window
     const Diagnostics& d = *last_;
     const double ref = s.units().mass_to_si(s.reference_mass());
     const double v = s.units().dx() / s.units().dt();
@@ -114,7 +113,7 @@ class LbmSolver : public participant::Solver {
                                        {"interface_cells", static_cast<double>(d.interface_cells)}};
     if (with_grains_) f["unresolved_grains"] = static_cast<double>(unresolved_);
     // The fluid upstream of the retention plane (scene::retention_x), summed by inspect().
-    if (with_retention_) f["retained_fluid_mass"] = d.mass_upstream;
+    if (retention_cut_) f["retained_fluid_mass"] = d.mass_upstream;
     return {step_, f};
   }
 
@@ -243,8 +242,8 @@ class LbmSolver : public participant::Solver {
   DivergenceLimits limits_;
   Vec3 gravity_;
   bool with_grains_ = false, warned_unresolved_ = false;
-  bool with_retention_ = false;
-  int retention_cut_ = 0;  // the cells x < retention_cut_ lie upstream of the retention plane
+  // The cells x < *retention_cut_ lie upstream of the retention plane (none without one).
+  std::optional<int> retention_cut_;
   std::string output_dir_;
   std::vector<GrainState> grains_;
   std::vector<double> covered_mass_;
