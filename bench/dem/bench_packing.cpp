@@ -255,7 +255,8 @@ void BM_CostGrowth(benchmark::State& state) {
   };
   const double grains_small = static_cast<double>(small.world.grains().size());
   const double grains_large = static_cast<double>(large.world.grains().size());
-  constexpr std::uint64_t kLargeSteps = 3;
+  const char* ls = std::getenv("DFB_DEM_BENCH_LARGE_STEPS");
+  const std::uint64_t kLargeSteps = ls ? std::max(std::atoi(ls), 1) : 10;
   double t_small = 0, t_large = 0, steps_small = 0, steps_large = 0;
   std::uint64_t slice = 100;  // 10^3 steps per slice, matched to the last 10^5 slice's time
   for (auto _ : state) {
@@ -279,6 +280,50 @@ void BM_CostGrowth(benchmark::State& state) {
 }
 
 BENCHMARK(BM_CostGrowth)
+    ->ArgNames({"integrator"})
+    ->ArgsProduct({{0, 1}})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The cost per particle-step against the packing's size, all sizes interleaved in one run (as
+// BM_CostGrowth, whose 10^3 and 10^5 it repeats): each round runs every size for ~60 ms
+// (steps per slice from the size's previous slice, at least 10, so the one predictor pass of a
+// step_n call weighs as little as in a long window). Counters `cost_<N>`: time per
+// particle-step relative to the smallest size; `psteps_<N>`: its rate. One thread. Shows where
+// between 10^3 and 10^5 the cost grows (the cache levels' capacities: docs/dem-performance.md).
+void BM_SizeScan(benchmark::State& state) {
+  const Integrator kind = state.range(0) == 0 ? Integrator::kGear5 : Integrator::kVelocityVerlet;
+  const std::size_t sizes[] = {1000, 2000, 5000, 10000, 20000, 50000, 100000};
+  constexpr int kSizes = 7;
+  std::vector<Packing> pk;
+  for (std::size_t n : sizes) pk.push_back(packing(n, kind));
+  const char* r = std::getenv("DFB_DEM_BENCH_ROUNDS");
+  const int rounds = r ? std::max(std::atoi(r), 1) : 10;
+  omp_set_num_threads(1);
+  using Clock = std::chrono::steady_clock;
+  double t[kSizes] = {}, psteps[kSizes] = {};
+  std::uint64_t slice[kSizes];
+  for (int i = 0; i < kSizes; ++i) slice[i] = 10;
+  for (auto _ : state)
+    for (int round = 0; round < rounds; ++round)
+      for (int i = 0; i < kSizes; ++i) {
+        const auto t0 = Clock::now();
+        pk[i].world.step_n(slice[i], pk[i].dt);
+        const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+        t[i] += dt;
+        psteps[i] += static_cast<double>(slice[i] * pk[i].world.grains().size());
+        slice[i] = std::clamp<std::uint64_t>(
+            static_cast<std::uint64_t>(static_cast<double>(slice[i]) * 0.06 / std::max(dt, 1e-9)),
+            10, 100000);
+      }
+  for (int i = 0; i < kSizes; ++i) {
+    const std::string n = std::to_string(sizes[i]);
+    state.counters["psteps_" + n] = psteps[i] / t[i];
+    state.counters["cost_" + n] = (t[i] / psteps[i]) / (t[0] / psteps[0]);
+  }
+}
+BENCHMARK(BM_SizeScan)
     ->ArgNames({"integrator"})
     ->ArgsProduct({{0, 1}})
     ->Iterations(1)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -141,7 +142,7 @@ void World::step_n(std::uint64_t count, double dt) {
   if (count == 0) return;
   if (!primed_) {
     // Initial accelerations at t (no history is advanced: dt = 0, impulses unchanged).
-    disp2_ = max_displacement2();
+    disp_bound_ = std::numeric_limits<double>::infinity();  // unknown: measured before use
     forces_and_correct(0.0, false, 0.0);
     primed_ = true;
   }

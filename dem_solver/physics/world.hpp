@@ -182,7 +182,11 @@ class World {
 
  private:
   void rebuild_neighbours();
-  bool needs_rebuild() const;
+  /// Whether the list must be rebuilt before the force evaluation (measures the displacements
+  /// when their bound cannot decide).
+  bool needs_rebuild();
+  /// Adds a step's largest |component| of a position increment to the displacement bound.
+  void note_displacement(double dmax);
   /// Predictor over all grains; records the largest displacement since the list was built.
   void predict_all(double dt);
   double max_displacement2() const;
@@ -202,7 +206,7 @@ class World {
   /// Pair forces and per-grain pass over grains [b0, b1) (see world_forces.cpp).
   struct SweepCounts {
     std::size_t grain = 0, wall = 0;
-    double disp2 = 0.0;
+    double dmax = 0.0;  ///< largest |component| of a predicted position increment
   };
   /// corrector null: priming (accelerations only); next non-null: predict each grain after it.
   SweepCounts sweep(int block, double dt, const StepFactors* corrector, const StepFactors* next);
@@ -242,11 +246,19 @@ class World {
   std::vector<std::uint32_t> row_start_;
   std::vector<Vec3> x_at_build_;
   double skin_ = 0.0;
-  double disp2_ = 0.0;  // largest |x - x_at_build|^2, updated wherever x is predicted
+  // Upper bound on the largest |x - x_at_build| (sum of the steps' largest increments since the
+  // build or the last measurement; needs_rebuild), and the rounding slack added per step.
+  double disp_bound_ = 0.0, disp_slack_ = 0.0;
   bool list_valid_ = false;
   std::vector<double> inv_mass_, inv_inertia_;  // per grain, at rebuild
-  // per grain force and torque sums of the pass in progress
-  std::vector<Vec3> fsum_, tsum_;
+  // Force and torque sums of the grains in play in the pass in progress, grain q in slot
+  // q & (size - 1) of its thread block's ring (a power of two that spans the block's longest
+  // reach from a grain to its partners, build_partition): the sums stay in cache instead of
+  // making a round trip to memory per grain and step.
+  struct SumSlot {
+    Vec3 f, t;
+  };
+  std::vector<std::vector<SumSlot>> ring_;
   // Thread partition: block b = grains [block_[b], block_[b+1]). Pairs whose j lies in a later
   // block ("cross" pairs, c = 0..) are evaluated first and stored; cross_in_ lists, per grain
   // (CSR cross_in_start_), the cross pairs arriving at it, in increasing partner order.

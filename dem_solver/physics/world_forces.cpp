@@ -19,7 +19,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "dem_solver/physics/pair_batch.hpp"
@@ -27,6 +29,11 @@
 #include "dem_solver/physics/world.hpp"
 
 namespace dfb::dem {
+
+namespace {
+constexpr std::uint32_t kChunk = PairBatch::kMax;  // pairs tested at once in the sweep
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+}  // namespace
 
 double World::max_displacement2() const {
   if (x_at_build_.size() != s_.size()) return 0.0;
@@ -37,26 +44,34 @@ double World::max_displacement2() const {
   return worst;
 }
 
-bool World::needs_rebuild() const {
+bool World::needs_rebuild() {
   if (!list_valid_ || x_at_build_.size() != s_.size()) return true;
-  // Two grains approaching each other by skin/2 each close the skin.
-  return 4.0 * disp2_ >= skin_ * skin_;
+  // Two grains approaching each other by skin/2 each close the skin. The bound decides without
+  // reading x_at_build_ while it is below skin/2 (margin: the bound's own round-off); beyond,
+  // the displacements are measured, and the measured criterion decides, as it always did.
+  if (2.0 * disp_bound_ * (1.0 + 1e-9) < skin_) return false;
+  const double d2 = max_displacement2();
+  disp_bound_ = std::sqrt(d2) * (1.0 + 4.0 * kEps);
+  return 4.0 * d2 >= skin_ * skin_;
+}
+
+void World::note_displacement(double dmax) {
+  // A grain's displacement grows by at most |increment| <= sqrt(3) dmax, plus the rounding of
+  // its new position (half an ulp per component, |x| <= disp_scale_).
+  disp_bound_ += std::sqrt(3.0) * dmax * (1.0 + 4.0 * kEps) + disp_slack_;
 }
 
 void World::predict_all(double dt) {
   const StepFactors f(dt);
   const long n = static_cast<long>(s_.size());
-  const bool track = x_at_build_.size() == s_.size();
-  double worst = 0.0;
+  double worst = 0.0;  // the largest |component| of a position increment (exact: any threads)
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= kParallelMin)
   for (long k0 = 0; k0 < n; k0 += kRangeGrains) {
     const long k1 = std::min(n, k0 + kRangeGrains);
-    predict_range(cfg_.integrator, s_, static_cast<std::size_t>(k0),
-                  static_cast<std::size_t>(k1 - k0), f);
-    if (track)
-      for (long k = k0; k < k1; ++k) worst = std::max(worst, norm2(s_.x[k] - x_at_build_[k]));
+    worst = std::max(worst, predict_range(cfg_.integrator, s_, static_cast<std::size_t>(k0),
+                                          static_cast<std::size_t>(k1 - k0), f));
   }
-  disp2_ = worst;
+  note_displacement(worst);
 }
 
 void World::rebuild_neighbours() {
@@ -91,7 +106,8 @@ void World::rebuild_neighbours() {
     linked_cell_pairs(s_.x, s_.radius, skin_, pairs_);
   }
   x_at_build_ = s_.x;
-  disp2_ = 0.0;
+  disp_bound_ = 0.0;
+  disp_slack_ = 4.0 * kEps * (far_coord + skin_);
   list_valid_ = true;
   wall_flags_valid_ = false;
   part_valid_ = false;
@@ -129,6 +145,19 @@ void World::build_partition(int threads) {
   std::vector<std::uint32_t> fill(cross_in_start_.begin(), cross_in_start_.end() - 1);
   for (std::size_t c = 0; c < nc; ++c)
     cross_in_[fill[pairs_.j[cross_pair_[c]]]++] = static_cast<std::uint32_t>(c);
+  // Each block's ring of sums: while the sweep is at a group starting at g, the grains with
+  // sums in play are [g, started), started <= (the group's, at most kChunk grains, farthest
+  // in-block partner) + 1 (sweep: need_of), so reach + kChunk slots suffice.
+  ring_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    std::size_t reach = 1;
+    for (std::size_t k = block_[b]; k < block_[b + 1]; ++k) {
+      const std::uint32_t r0 = row_start_[k], r1 = row_start_[k + 1];
+      if (r1 > r0)
+        reach = std::max(reach, std::min<std::size_t>(pairs_.j[r1 - 1] + 1, block_[b + 1]) - k);
+    }
+    ring_[b].assign(std::bit_ceil(reach + kChunk + 1), SumSlot{});
+  }
   cross_f_.resize(nc);
   cross_ti_.resize(nc);
   cross_tj_.resize(nc);
@@ -138,20 +167,19 @@ void World::build_partition(int threads) {
 }
 
 namespace {
-constexpr std::uint32_t kChunk = PairBatch::kMax;  // pairs tested at once in the sweep
 // A pair touches when 0 < |d|^2 < (r_i + r_j)^2; branch-free (touching or not is a coin toss
 // for the branch predictor).
 DFB_DEM_INLINE bool touching(double dist2, double reach) {
   return !((dist2 >= reach * reach) | (dist2 <= 0.0));
 }
-// The law for lanes [0, m) of `batch`, whose geometry is set; lane e is list pair lane_p[e].
-// The one evaluation of both the cross-pair pass and the sweep, so a pair gives the same bits
-// whichever pass evaluates it.
-DFB_DEM_INLINE void evaluate_lanes(PairBatch& batch, int m, const std::uint32_t* lane_p,
-                                   const PairList& pairs, const GrainState& s,
+// The law for lanes [0, m) of `batch`, whose geometry is set; lane e is the pair of grains
+// (lane_i[e], lane_j[e]). The one evaluation of both the cross-pair pass and the sweep, so a
+// pair gives the same bits whichever pass evaluates it.
+DFB_DEM_INLINE void evaluate_lanes(PairBatch& batch, int m, const std::uint32_t* lane_i,
+                                   const std::uint32_t* lane_j, const GrainState& s,
                                    const ContactLaw& law) {
   for (int e = 0; e < m; ++e) {
-    const std::uint32_t i = pairs.i[lane_p[e]], j = pairs.j[lane_p[e]];
+    const std::uint32_t i = lane_i[e], j = lane_j[e];
     batch.set_motion(e, s.v[i], s.w[i], s.v[j], s.w[j]);
   }
   batch.m = m;
@@ -163,7 +191,7 @@ std::size_t World::cross_pairs(std::uint32_t c_begin, std::uint32_t c_end) {
   const ContactLaw& law = laws_[0];
   std::size_t count = 0;
   PairBatch batch;
-  std::uint32_t lane_c[kChunk], lane_p[kChunk];
+  std::uint32_t lane_c[kChunk], lane_i[kChunk], lane_j[kChunk];
   for (std::uint32_t c0 = c_begin; c0 < c_end; c0 += kChunk) {
     const std::uint32_t c1 = std::min(c_end, c0 + kChunk);
     int m = 0;
@@ -175,10 +203,11 @@ std::size_t World::cross_pairs(std::uint32_t c_begin, std::uint32_t c_end) {
       cross_touch_[c] = touch ? 1 : 0;
       batch.set_geometry(m, d, dist2, s_.radius[i], s_.radius[j]);
       lane_c[m] = c;
-      lane_p[m] = p;
+      lane_i[m] = i;
+      lane_j[m] = j;
       m += touch ? 1 : 0;
     }
-    evaluate_lanes(batch, m, lane_p, pairs_, s_, law);
+    evaluate_lanes(batch, m, lane_i, lane_j, s_, law);
     for (int e = 0; e < m; ++e) {
       const std::uint32_t c = lane_c[e];
       cross_f_[c] = batch.force(e);
@@ -200,6 +229,11 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   std::vector<WallHit>& wall_hits = wall_hits_[static_cast<std::size_t>(block)];
   std::uint32_t c = cross_block_start_[block];  // next cross pair met in this block
   std::size_t started = b0;                     // grains [b0, started) have their sums begun
+  // The sums of the grains in play, in the block's ring (build_partition: no two of them share
+  // a slot).
+  SumSlot* const ring = ring_[static_cast<std::size_t>(block)].data();
+  const std::size_t mask = ring_[static_cast<std::size_t>(block)].size() - 1;
+  auto sums = [&](std::size_t q) -> SumSlot& { return ring[q & mask]; };
   auto begin_sums = [&](std::size_t need) {
     for (; started < need; ++started) {
       const std::size_t q = started;
@@ -214,8 +248,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
         f -= cross_f_[cc];
         t += cross_tj_[cc];
       }
-      fsum_[q] = f;
-      tsum_[q] = t;
+      sums(q) = {f, t};
     }
   };
   // Grain k and its in-block partners must have their sums begun before k's pairs are added.
@@ -226,7 +259,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   // Pairs [q0, q1) of grain k into the batch's lanes from `m` on (touching test without a
   // branch per pair: touching or not is a coin toss for the branch predictor), cross pairs
   // (evaluated before the sweep) that touch into chit from `mc` on.
-  std::uint32_t lane_p[kChunk], chit[kChunk];
+  std::uint32_t lane_i[kChunk], lane_j[kChunk], chit[kChunk];
   auto collect = [&](std::size_t k, std::uint32_t q0, std::uint32_t q1, int& m, std::uint32_t& mc) {
     const Vec3 xk = s_.x[k];
     const double rk = s_.radius[k];
@@ -240,24 +273,25 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
       const Vec3 d = xk - s_.x[j];
       const double rj = s_.radius[j], dist2 = norm2(d);
       batch.set_geometry(m, d, dist2, rk, rj);
-      lane_p[m] = p;
+      lane_i[m] = static_cast<std::uint32_t>(k);
+      lane_j[m] = j;
       m += touching(dist2, rk + rj) ? 1 : 0;
     }
   };
   auto evaluate = [&](int m) {
-    evaluate_lanes(batch, m, lane_p, pairs_, s_, law);
+    evaluate_lanes(batch, m, lane_i, lane_j, s_, law);
     out.grain += static_cast<std::size_t>(m);
   };
   // Lanes [e0, e1) and cross hits [c0, c1) into grain k's sums f, t and its partners', in pair
   // order (a row is sorted by partner and cross partners, j >= b1, come after all in-block ones).
   auto add = [&](int e0, int e1, std::uint32_t c0, std::uint32_t c1, Vec3& f, Vec3& t) {
     for (int e = e0; e < e1; ++e) {
-      const std::uint32_t j = pairs_.j[lane_p[e]];
+      SumSlot& partner = sums(lane_j[e]);
       const Vec3 fe = batch.force(e);
       f += fe;
       t += batch.torque_i(e);
-      fsum_[j] -= fe;
-      tsum_[j] += batch.torque_j(e);
+      partner.f -= fe;
+      partner.t += batch.torque_j(e);
     }
     for (std::uint32_t e = c0; e < c1; ++e) {
       f += cross_f_[chit[e]];
@@ -299,11 +333,13 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
       }
       return;
     }
-    correct_range(cfg_.integrator, s_, k0, count, acc, ang, *corrector);
-    if (next == nullptr) return;
-    predict_range(cfg_.integrator, s_, k0, count, *next);
-    for (std::size_t q = k0; q < k0 + count; ++q)
-      out.disp2 = std::max(out.disp2, norm2(s_.x[q] - x_at_build_[q]));
+    if (next == nullptr) {
+      correct_range(cfg_.integrator, s_, k0, count, acc, ang, *corrector);
+      return;
+    }
+    out.dmax = std::max(out.dmax,
+                        correct_predict_range(cfg_.integrator, s_, k0, count, acc, ang,
+                                              *corrector, *next));
   };
   // Grains in groups whose candidate pairs fill one batch together, so the law runs on many
   // lanes at once; the group's pairs are all evaluated before any of its grains is corrected
@@ -315,7 +351,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
     const std::uint32_t len = row_start_[k + 1] - row_start_[k];
     if (len > kChunk) {
       begin_sums(need_of(k));
-      Vec3 f = fsum_[k], t = tsum_[k];
+      Vec3 f = sums(k).f, t = sums(k).t;
       for (std::uint32_t q0 = row_start_[k]; q0 < row_start_[k + 1]; q0 += kChunk) {
         int m = 0;
         std::uint32_t mc = 0;
@@ -347,7 +383,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
     int e0 = 0;
     std::uint32_t c0 = 0;
     for (std::size_t q = g0; q < k; ++q) {
-      Vec3 f = fsum_[q], t = tsum_[q];
+      Vec3 f = sums(q).f, t = sums(q).t;
       add(e0, lane_end[q - g0], c0, chit_end[q - g0], f, t);
       e0 = lane_end[q - g0];
       c0 = chit_end[q - g0];
@@ -367,16 +403,14 @@ void World::forces_and_correct(double dt, bool apply_corrector, double predict_n
   node_forces_step(dt);
   begin_wall_step(dt, threads);
   refresh_wall_flags();
-  fsum_.resize(n);
-  tsum_.resize(n);
   std::size_t grain = 0, wall = 0;
-  double disp2 = 0.0;
+  double dmax = 0.0;
   // Factors only for steps that run (dt = 0 when priming: no corrector).
   const StepFactors fc(apply_corrector ? dt : 1.0), fp(predict_next > 0.0 ? predict_next : 1.0);
   const StepFactors* corrector = apply_corrector ? &fc : nullptr;
   const StepFactors* next = predict_next > 0.0 ? &fp : nullptr;
 #pragma omp parallel num_threads(threads) if (threads > 1) reduction(+ : grain, wall) \
-    reduction(max : disp2)
+    reduction(max : dmax)
   {
     // The cross pairs of all blocks (one array, block after block) in equal shares: each is
     // evaluated alone, so who evaluates it does not change its bits. Blocks are dealt
@@ -390,13 +424,13 @@ void World::forces_and_correct(double dt, bool apply_corrector, double predict_n
       const SweepCounts sc = sweep(b, dt, corrector, next);
       grain += sc.grain;
       wall += sc.wall;
-      disp2 = std::max(disp2, sc.disp2);
+      dmax = std::max(dmax, sc.dmax);
     }
   }
   end_wall_step(dt);
   n_grain_contacts_ = grain;
   n_wall_contacts_ = wall;
-  if (predict_next > 0.0) disp2_ = disp2;
+  if (predict_next > 0.0) note_displacement(dmax);
 }
 
 }  // namespace dfb::dem

@@ -34,10 +34,17 @@ TEST(DemThreads, OneAndTwoThreadsAreBitIdentical) {
   EXPECT_TRUE(test::same_bits(one.second, two.second));
 }
 
-// step_n fuses each next step's predictor into the corrector pass; it must give the bits of
-// repeated step() calls (the driver uses step_n, the tests mostly step).
-TEST(DemThreads, StepNEqualsRepeatedSteps) {
-  World a, b;
+// step_n fuses each next step's predictor into the corrector pass (and Verlet keeps the
+// accelerations in registers there); it must give the bits of repeated step() calls (the
+// driver uses step_n, the tests mostly step), with either integrator.
+class DemStepN : public ::testing::TestWithParam<Integrator> {};
+INSTANTIATE_TEST_SUITE_P(Integrators, DemStepN,
+                         ::testing::Values(Integrator::kGear5, Integrator::kVelocityVerlet));
+
+TEST_P(DemStepN, StepNEqualsRepeatedSteps) {
+  WorldConfig cfg;
+  cfg.integrator = GetParam();
+  World a(cfg), b(cfg);
   const double dt = test::make_net_scene(a, 1500, 5);
   test::make_net_scene(b, 1500, 5);
   const double side = std::get<Box>(a.walls()[0]).hi.x;
@@ -50,6 +57,49 @@ TEST(DemThreads, StepNEqualsRepeatedSteps) {
   EXPECT_GT(a.grain_contact_count(), 0u);
   EXPECT_TRUE(test::same_bits(save_checkpoint(a), save_checkpoint(b)));
   EXPECT_TRUE(test::same_bits(a.node_forces(), b.node_forces()));
+}
+
+// The pair list is rebuilt only when the grains' displacement since the build may close the
+// skin; that displacement is bounded by the sum of the steps' largest increments and measured
+// only when the bound reaches skin/2 (world_forces.cpp). A late rebuild would miss pairs that
+// came into contact. Results do not depend on the rebuild schedule (every grain sums its
+// touching pairs in partner order), so a granular gas, whose grains keep meeting new partners,
+// must give the bits of the same gas whose list is rebuilt before every step (skin 0), in
+// step_n calls of every length from 1 to 97 steps. (Allowing 4x the displacement before a
+// rebuild fails this test.)
+TEST_P(DemStepN, SkinListGivesTheBitsOfAListRebuiltEveryStep) {
+  auto run = [](double skin_factor) {
+    WorldConfig cfg;
+    cfg.integrator = GetParam();
+    cfg.gravity = {0, 0, -9.81};
+    cfg.skin_factor = skin_factor;
+    cfg.reorder_interval = 0;  // the sort's cells depend on the skin
+    World w(cfg);
+    ContactParams p = test::elastic(1e7, 0.3);
+    p.damping_a = 1e-5;
+    p.friction_angle = std::atan(0.5);
+    p.shear_damping = 0.5;
+    test::set_all(w, p);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), ur(0.8e-3, 1.0e-3);
+    std::vector<GrainInit> g;  // 8^3 grains on a 3.5 mm grid: 8 % solid fraction
+    for (int z = 0; z < 8; ++z)
+      for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+          g.push_back({g.size(),
+                       {3.5e-3 * x, 3.5e-3 * y, 3.5e-3 * z},
+                       {u(rng), u(rng), u(rng)},
+                       {0, 0, 100 * u(rng)},
+                       ur(rng),
+                       2500});
+    w.add_grains(g);
+    w.add_wall(Box{{-2e-3, -2e-3, -2e-3}, {27e-3, 27e-3, 27e-3}, true});
+    for (std::uint64_t k = 1, done = 0; done < 4000; done += k, k = k % 97 + 1) w.step_n(k, 1e-6);
+    EXPECT_GT(w.grain_contact_count(), 0u);
+    return save_checkpoint(w);
+  };
+  const Checkpoint skin = run(0.1), every = run(0.0);
+  EXPECT_TRUE(test::same_bits(skin, every));
 }
 
 // The wall loads too: the box's six faces touch grains of both thread blocks of a 1024-grain
