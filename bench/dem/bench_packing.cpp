@@ -236,8 +236,10 @@ BENCHMARK(BM_DenseStep)
 
 // The cost growth 10^3 -> 10^5 measured in one run: the host's speed drifts by up to 1.5x within
 // minutes (docs/dem-performance.md), more than the 30 % the aim allows, so the two sizes run
-// interleaved, in slices of ~50 ms each (3 steps of 10^5 grains, then as many 10^3 steps as
-// took as long in the previous slice), for `DFB_DEM_BENCH_ROUNDS` rounds (default 20). Both
+// interleaved, in slices of ~100-200 ms each (`DFB_DEM_BENCH_LARGE_STEPS` steps of 10^5 grains,
+// default 10 as a driver window: a step_n call's first predictor is a pass of its own; then as
+// many 10^3 steps as took as long in the previous slice), for `DFB_DEM_BENCH_ROUNDS` rounds
+// (default 20). Both
 // worlds continue from their prepared packings. Counters: the particle-steps per second of each
 // size and cost_growth = (time per particle-step at 10^5) / (at 10^3). One thread: the aim is
 // per core, and the 10^3 packing (1008 grains, below kParallelMin) runs on one thread anyway.

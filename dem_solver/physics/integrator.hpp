@@ -84,8 +84,8 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat 
   }
 }
 // Returns the largest |increment| of r0 over the n components.
-[[gnu::always_inline]] inline double verlet_predict(double* r0, double* r1, const double* r2,
-                                                    int n, const StepFactors& f) {
+[[gnu::always_inline]] inline double verlet_predict(double* r0, double* r1, const double* r2, int n,
+                                                    const StepFactors& f) {
   double dmax = 0.0;
 #pragma omp simd reduction(max : dmax)
   for (int i = 0; i < n; ++i) {

@@ -337,9 +337,8 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
       correct_range(cfg_.integrator, s_, k0, count, acc, ang, *corrector);
       return;
     }
-    out.dmax = std::max(out.dmax,
-                        correct_predict_range(cfg_.integrator, s_, k0, count, acc, ang,
-                                              *corrector, *next));
+    out.dmax = std::max(out.dmax, correct_predict_range(cfg_.integrator, s_, k0, count, acc, ang,
+                                                        *corrector, *next));
   };
   // Grains in groups whose candidate pairs fill one batch together, so the law runs on many
   // lanes at once; the group's pairs are all evaluated before any of its grains is corrected

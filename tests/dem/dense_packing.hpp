@@ -22,9 +22,9 @@ struct DensePacking {
 };
 
 inline DensePacking make_dense_packing(int nx, int ny, int nz,
-                                       Integrator kind = Integrator::kGear5,
-                                       WorldConfig cfg = {}) {
+                                       Integrator kind = Integrator::kGear5) {
   DensePacking pk;
+  WorldConfig cfg;
   cfg.gravity = {0, 0, 0};
   cfg.integrator = kind;
   pk.world = World(cfg);
