@@ -187,7 +187,7 @@ class World {
   bool needs_rebuild();
   /// Adds a step's largest |component| of a position increment to the displacement bound.
   void note_displacement(double dmax);
-  /// Predictor over all grains; records the largest displacement since the list was built.
+  /// Predictor over all grains; adds the step's largest increment to the displacement bound.
   void predict_all(double dt);
   double max_displacement2() const;
   /// Forces at the current (predicted) state, then the corrector (or, when priming, only the

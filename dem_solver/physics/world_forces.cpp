@@ -57,7 +57,8 @@ bool World::needs_rebuild() {
 
 void World::note_displacement(double dmax) {
   // A grain's displacement grows by at most |increment| <= sqrt(3) dmax, plus the rounding of
-  // its new position (half an ulp per component, |x| <= disp_scale_).
+  // its new position (half an ulp per component; disp_slack_ covers |x| up to the largest
+  // coordinate at the build plus the skin, which a grain cannot pass before the next build).
   disp_bound_ += std::sqrt(3.0) * dmax * (1.0 + 4.0 * kEps) + disp_slack_;
 }
 
