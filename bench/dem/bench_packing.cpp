@@ -51,11 +51,15 @@ namespace {
 constexpr double kRmax = 0.002, kRho = 2500;
 constexpr double kSpacing = 1.95 * kRmax;  // nearest-neighbour distance d
 constexpr int kStepsPerIteration = 10;
+// An integer knob from the environment: `fallback` when unset, at least `least`.
+int env_count(const char* name, int fallback, int least) {
+  const char* s = std::getenv(name);
+  return s ? std::max(std::atoi(s), least) : fallback;
+}
 // Relaxation steps before the timed ones; DFB_DEM_BENCH_SETTLE overrides it (profiling runs,
 // or checking that the counters no longer change with it).
 int relax_steps() {
-  const char* s = std::getenv("DFB_DEM_BENCH_SETTLE");
-  return s ? std::max(std::atoi(s), 3) : 1200;
+  return env_count("DFB_DEM_BENCH_SETTLE", 1200, 3);
 }
 
 struct Packing {
@@ -239,15 +243,14 @@ BENCHMARK(BM_DenseStep)
 // interleaved, in slices of ~100-200 ms each (`DFB_DEM_BENCH_LARGE_STEPS` steps of 10^5 grains,
 // default 10 as a driver window: a step_n call's first predictor is a pass of its own; then as
 // many 10^3 steps as took as long in the previous slice), for `DFB_DEM_BENCH_ROUNDS` rounds
-// (default 20). Both
-// worlds continue from their prepared packings. Counters: the particle-steps per second of each
-// size and cost_growth = (time per particle-step at 10^5) / (at 10^3). One thread: the aim is
-// per core, and the 10^3 packing (1008 grains, below kParallelMin) runs on one thread anyway.
+// (default 20). Both worlds continue from their prepared packings. Counters: the particle-steps per
+// second of each size and cost_growth = (time per particle-step at 10^5) / (at 10^3). One thread:
+// the aim is per core, and the 10^3 packing (1008 grains, below kParallelMin) runs on one thread
+// anyway.
 void BM_CostGrowth(benchmark::State& state) {
   const Integrator kind = state.range(0) == 0 ? Integrator::kGear5 : Integrator::kVelocityVerlet;
   Packing small = packing(1000, kind), large = packing(100000, kind);
-  const char* r = std::getenv("DFB_DEM_BENCH_ROUNDS");
-  const int rounds = r ? std::max(std::atoi(r), 1) : 20;
+  const int rounds = env_count("DFB_DEM_BENCH_ROUNDS", 20, 1);
   omp_set_num_threads(1);
   using Clock = std::chrono::steady_clock;
   auto timed = [](Packing& pk, std::uint64_t steps) {
@@ -257,17 +260,17 @@ void BM_CostGrowth(benchmark::State& state) {
   };
   const double grains_small = static_cast<double>(small.world.grains().size());
   const double grains_large = static_cast<double>(large.world.grains().size());
-  const char* ls = std::getenv("DFB_DEM_BENCH_LARGE_STEPS");
-  const std::uint64_t kLargeSteps = ls ? std::max(std::atoi(ls), 1) : 10;
+  const auto large_steps =
+      static_cast<std::uint64_t>(env_count("DFB_DEM_BENCH_LARGE_STEPS", 10, 1));
   double t_small = 0, t_large = 0, steps_small = 0, steps_large = 0;
   std::uint64_t slice = 100;  // 10^3 steps per slice, matched to the last 10^5 slice's time
   for (auto _ : state) {
     for (int round = 0; round < rounds; ++round) {
-      const double tl = timed(large, kLargeSteps);
+      const double tl = timed(large, large_steps);
       const double ts = timed(small, slice);
       t_large += tl;
       t_small += ts;
-      steps_large += kLargeSteps;
+      steps_large += large_steps;
       steps_small += static_cast<double>(slice);
       slice = std::clamp<std::uint64_t>(
           static_cast<std::uint64_t>(static_cast<double>(slice) * tl / std::max(ts, 1e-9)), 10,
@@ -296,12 +299,11 @@ BENCHMARK(BM_CostGrowth)
 // between 10^3 and 10^5 the cost grows (the cache levels' capacities: docs/dem-performance.md).
 void BM_SizeScan(benchmark::State& state) {
   const Integrator kind = state.range(0) == 0 ? Integrator::kGear5 : Integrator::kVelocityVerlet;
-  const std::size_t sizes[] = {1000, 2000, 5000, 10000, 20000, 50000, 100000};
-  constexpr int kSizes = 7;
+  constexpr std::size_t sizes[] = {1000, 2000, 5000, 10000, 20000, 50000, 100000};
+  constexpr int kSizes = static_cast<int>(std::size(sizes));
   std::vector<Packing> pk;
   for (std::size_t n : sizes) pk.push_back(packing(n, kind));
-  const char* r = std::getenv("DFB_DEM_BENCH_ROUNDS");
-  const int rounds = r ? std::max(std::atoi(r), 1) : 10;
+  const int rounds = env_count("DFB_DEM_BENCH_ROUNDS", 10, 1);
   omp_set_num_threads(1);
   using Clock = std::chrono::steady_clock;
   double t[kSizes] = {}, psteps[kSizes] = {};

@@ -82,7 +82,7 @@ TEST_P(DemStepN, SkinListGivesTheBitsOfAListRebuiltEveryStep) {
     test::set_all(w, p);
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0), ur(0.8e-3, 1.0e-3);
-    std::vector<GrainInit> g;  // 8^3 grains on a 3.5 mm grid: 8 % solid fraction
+    std::vector<GrainInit> g;  // 8^3 grains on a 3.5 mm grid: ~6 % of the box is solid
     for (int z = 0; z < 8; ++z)
       for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x)
