@@ -2,11 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
 namespace dfb::dem {
+
+// Uniform grid over the mesh's bounding box; cell c lists, in increasing order, the triangles
+// whose bounding box overlaps it (CSR: tris[start[c] .. start[c + 1])).
+struct TriMeshIndex {
+  Vec3 lo, hi;  // bounding box of all triangles
+  double inv_h = 0.0;
+  int n[3] = {1, 1, 1};
+  std::vector<std::uint32_t> start, tris;
+  std::size_t triangles = 0;  // the count it was built for
+};
+
 namespace {
 
 Vec3 unit(const Vec3& v) {
@@ -71,6 +83,53 @@ void cylinder_contact(const Cylinder& w, const Vec3& c, double r, WallContacts& 
   out.push(w.inside ? -e : e, r - dist);
 }
 
+// Cell range [i0, i1] along each axis of the cells that the box [c - r, c + r] overlaps;
+// false if it misses the mesh's bounding box (or c is NaN).
+bool cell_range(const TriMeshIndex& g, const Vec3& c, double r, int i0[3], int i1[3]) {
+  const double cv[3] = {c.x, c.y, c.z}, lo[3] = {g.lo.x, g.lo.y, g.lo.z},
+               hi[3] = {g.hi.x, g.hi.y, g.hi.z};
+  for (int a = 0; a < 3; ++a) {
+    if (!(cv[a] + r >= lo[a] && cv[a] - r <= hi[a])) return false;
+    const double top = g.n[a] - 1.0;  // clamped as doubles: no overflow converting to int
+    i0[a] = static_cast<int>(std::clamp(std::floor((cv[a] - r - lo[a]) * g.inv_h), 0.0, top));
+    i1[a] = static_cast<int>(std::clamp(std::floor((cv[a] + r - lo[a]) * g.inv_h), 0.0, top));
+  }
+  return true;
+}
+
+// The triangles listed in the cells a sphere's box overlaps, ascending and without repeats.
+// Every triangle that passes mesh_contacts' bounding-box test is among them: the test passes
+// when [c - r, c + r] (as computed there) meets [min, max] on each axis, i.e. both contain
+// p = max(c - r, min); the cell index floor((p - lo) / h) is monotonic in p, so p's cell lies
+// in the query's cell range and in the triangle's.
+// Returns a pointer to them (into the index when a single cell holds them all) and their count.
+const std::uint32_t* index_candidates(const TriMeshIndex& g, const Vec3& c, double r,
+                                      std::size_t& count) {
+  count = 0;
+  int i0[3], i1[3];
+  if (!cell_range(g, c, r, i0, i1)) return nullptr;
+  auto cell = [&](int i, int j, int k) {
+    return (static_cast<std::size_t>(k) * g.n[1] + j) * g.n[0] + i;
+  };
+  if (i0[0] == i1[0] && i0[1] == i1[1] && i0[2] == i1[2]) {
+    const std::size_t q = cell(i0[0], i0[1], i0[2]);
+    count = g.start[q + 1] - g.start[q];
+    return g.tris.data() + g.start[q];
+  }
+  thread_local std::vector<std::uint32_t> buf;
+  buf.clear();
+  for (int k = i0[2]; k <= i1[2]; ++k)
+    for (int j = i0[1]; j <= i1[1]; ++j)
+      for (int i = i0[0]; i <= i1[0]; ++i) {
+        const std::size_t q = cell(i, j, k);
+        buf.insert(buf.end(), g.tris.begin() + g.start[q], g.tris.begin() + g.start[q + 1]);
+      }
+  std::sort(buf.begin(), buf.end());
+  buf.erase(std::unique(buf.begin(), buf.end()), buf.end());
+  count = buf.size();
+  return buf.data();
+}
+
 void mesh_contacts(const TriMesh& m, const Vec3& c, double r, WallContacts& out) {
   // Per contact: normal, overlap, closest point q, and whether q lies inside the face (c
   // projects onto the triangle) rather than on an edge or vertex.
@@ -79,7 +138,13 @@ void mesh_contacts(const TriMesh& m, const Vec3& c, double r, WallContacts& out)
   double fxi[kMax];
   bool fface[kMax];
   int nf = 0;
-  for (const auto& t : m.triangles) {
+  // Candidates in triangle order: all triangles, or the index's cells around the sphere (a
+  // superset of those passing the bounding-box test below, so the same contacts).
+  const bool indexed = m.index != nullptr && m.index->triangles == m.triangles.size();
+  std::size_t count = m.triangles.size();
+  const std::uint32_t* cand = indexed ? index_candidates(*m.index, c, r, count) : nullptr;
+  for (std::size_t e = 0; e < count; ++e) {
+    const auto& t = m.triangles[indexed ? cand[e] : e];
     const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &d = m.vertices[t[2]];
     if (c.x + r < std::min({a.x, b.x, d.x}) || c.x - r > std::max({a.x, b.x, d.x}) ||
         c.y + r < std::min({a.y, b.y, d.y}) || c.y - r > std::max({a.y, b.y, d.y}) ||
@@ -126,6 +191,17 @@ void mesh_contacts(const TriMesh& m, const Vec3& c, double r, WallContacts& out)
   throw std::invalid_argument(msg);
 }
 
+void check_mesh(const TriMesh& m) {
+  for (std::size_t v = 0; v < m.vertices.size(); ++v)
+    if (!std::isfinite(norm2(m.vertices[v])))
+      bad("TriMesh vertex " + std::to_string(v) + " is not finite; give coordinates in m");
+  for (const auto& t : m.triangles)
+    for (auto v : t)
+      if (v >= m.vertices.size())
+        bad("TriMesh triangle vertex index " + std::to_string(v) + " is outside [0, " +
+            std::to_string(m.vertices.size()) + ")");
+}
+
 }  // namespace
 
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -147,6 +223,83 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
     return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
   const double denom = 1.0 / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+void index_mesh(TriMesh& m) {
+  check_mesh(m);
+  auto g = std::make_shared<TriMeshIndex>();
+  g->triangles = m.triangles.size();
+  const std::size_t nt = m.triangles.size();
+  if (nt == 0) {
+    m.index = nullptr;
+    return;
+  }
+  // Triangle boxes, their union and mean largest extent (the cell size: a grain-sized query
+  // then overlaps a few cells of a few triangles each).
+  std::vector<Vec3> blo(nt), bhi(nt);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vec3 lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
+  double mean = 0.0;
+  for (std::size_t e = 0; e < nt; ++e) {
+    const auto& t = m.triangles[e];
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &d = m.vertices[t[2]];
+    blo[e] = {std::min({a.x, b.x, d.x}), std::min({a.y, b.y, d.y}), std::min({a.z, b.z, d.z})};
+    bhi[e] = {std::max({a.x, b.x, d.x}), std::max({a.y, b.y, d.y}), std::max({a.z, b.z, d.z})};
+    lo = {std::min(lo.x, blo[e].x), std::min(lo.y, blo[e].y), std::min(lo.z, blo[e].z)};
+    hi = {std::max(hi.x, bhi[e].x), std::max(hi.y, bhi[e].y), std::max(hi.z, bhi[e].z)};
+    mean += std::max({bhi[e].x - blo[e].x, bhi[e].y - blo[e].y, bhi[e].z - blo[e].z});
+  }
+  const Vec3 ext = hi - lo;
+  const double span = std::max({ext.x, ext.y, ext.z});
+  double h = std::max(mean / static_cast<double>(nt), 1e-9 * span);
+  if (!(h > 0.0)) h = 1.0;  // all triangles in one point: one cell
+  const double cap = 4.0 * static_cast<double>(nt) + 64.0;
+  auto dims = [&](double hh, int n[3]) {
+    const double e[3] = {ext.x, ext.y, ext.z};
+    double cells = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      n[a] = static_cast<int>(std::clamp(std::ceil(e[a] / hh), 1.0, 1e6));
+      cells *= n[a];
+    }
+    return cells;
+  };
+  while (dims(h, g->n) > cap) h *= 1.25;
+  g->lo = lo;
+  g->hi = hi;
+  g->inv_h = 1.0 / h;
+  const std::size_t ncell = static_cast<std::size_t>(g->n[0]) * g->n[1] * g->n[2];
+  // Counting pass, then filling in triangle order: each cell's list ascends.
+  std::vector<std::uint32_t> count(ncell + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t e = 0; e < nt; ++e) {
+      int i0[3], i1[3];
+      for (int a = 0; a < 3; ++a) {
+        const double top = g->n[a] - 1.0;
+        i0[a] = static_cast<int>(std::clamp(std::floor((blo[e][a] - lo[a]) * g->inv_h), 0.0, top));
+        i1[a] = static_cast<int>(std::clamp(std::floor((bhi[e][a] - lo[a]) * g->inv_h), 0.0, top));
+      }
+      for (int k = i0[2]; k <= i1[2]; ++k)
+        for (int j = i0[1]; j <= i1[1]; ++j)
+          for (int i = i0[0]; i <= i1[0]; ++i) {
+            const std::size_t q = (static_cast<std::size_t>(k) * g->n[1] + j) * g->n[0] + i;
+            if (pass == 0)
+              ++count[q + 1];
+            else
+              g->tris[count[q]++] = static_cast<std::uint32_t>(e);
+          }
+    }
+    if (pass == 0) {
+      for (std::size_t q = 0; q < ncell; ++q) count[q + 1] += count[q];
+      g->start = count;
+      g->tris.resize(count[ncell]);
+    }
+  }
+  m.index = std::move(g);
+}
+
+TriMeshIndexSize index_size(const TriMesh& m) {
+  if (m.index == nullptr) return {};
+  return {m.index->start.size() - 1, m.index->tris.size()};
 }
 
 void wall_contacts(const Wall& wall, const Vec3& centre, double radius, WallContacts& out) {
@@ -187,11 +340,7 @@ void validate(const Wall& wall) {
       bad("Cylinder.radius = " + std::to_string(c->radius) + " is outside (0, inf) m");
     if (c->cut && !(norm2(c->cut_normal) > 0.0)) bad("Cylinder.cut_normal is zero or NaN");
   } else if (const auto* m = std::get_if<TriMesh>(&wall)) {
-    for (const auto& t : m->triangles)
-      for (auto v : t)
-        if (v >= m->vertices.size())
-          bad("TriMesh triangle vertex index " + std::to_string(v) + " is outside [0, " +
-              std::to_string(m->vertices.size()) + ")");
+    check_mesh(*m);
   }
 }
 

@@ -3,6 +3,7 @@
 // as (unit normal from the wall towards the centre, overlap xi = r - distance > 0).
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <variant>
 #include <vector>
 
@@ -35,13 +36,31 @@ struct Cylinder {
   Vec3 cut_normal{0, 0, 1};
 };
 
+struct TriMeshIndex;  // uniform grid over a mesh's triangles (walls.cpp)
+
 /// Triangle mesh, two-sided. Contacts with coincident normals (a grain on a shared edge or
-/// vertex) are merged so a flat mesh acts like one plane. Brute force over triangles with a
-/// bounding-box reject: meant for meshes of up to a few thousand triangles.
+/// vertex) are merged so a flat mesh acts like one plane. The triangles a sphere may touch are
+/// found through `index` (a uniform grid of the triangles' bounding boxes, built by
+/// `index_mesh`; World::add_wall builds it), else by a bounding-box test of every triangle.
+/// Both visit the candidates in triangle order, so they give the same contacts, bit for bit;
+/// with the index the cost per query no longer grows with the number of triangles.
 struct TriMesh {
   std::vector<Vec3> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
+  /// Built for these vertices and triangles: rebuild with index_mesh after editing them (an
+  /// index for another triangle count is ignored).
+  std::shared_ptr<const TriMeshIndex> index = nullptr;
 };
+
+/// Builds m.index (cells about the triangles' mean bounding-box size, at most ~4 per triangle).
+void index_mesh(TriMesh& m);
+
+/// Cells and stored triangle references of a mesh's index (0, 0 without one): for tests and
+/// benchmarks.
+struct TriMeshIndexSize {
+  std::size_t cells = 0, references = 0;
+};
+TriMeshIndexSize index_size(const TriMesh& m);
 
 using Wall = std::variant<Plane, Box, Cylinder, TriMesh>;
 

@@ -26,6 +26,7 @@ void World::add_wall(const Wall& w, const Vec3& velocity) {
   if (!std::isfinite(norm2(velocity)))
     throw std::invalid_argument("wall velocity is not finite; give a finite velocity in m/s");
   walls_.push_back(w);
+  if (auto* mesh = std::get_if<TriMesh>(&walls_.back())) index_mesh(*mesh);  // same contacts
   wall_velocity_.push_back(velocity);
   wall_loads_.push_back({});
   wall_flags_valid_ = false;

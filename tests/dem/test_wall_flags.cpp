@@ -56,6 +56,14 @@ double make_channel(World& w) {
   return contact_time_step(w, 3.0).dt;
 }
 
+TEST(DemWallFlags, AddWallIndexesAMesh) {
+  World w;
+  make_channel(w);
+  const TriMeshIndexSize size = index_size(std::get<TriMesh>(w.walls()[4]));
+  EXPECT_GE(size.cells, 1u);
+  EXPECT_GE(size.references, 2u);  // both triangles
+}
+
 TEST(DemWallFlags, SameBitsAsTryingEveryWallForEveryGrain) {
   WorldConfig reference;
   reference.brute_force_neighbours = true;

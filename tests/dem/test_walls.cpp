@@ -5,6 +5,7 @@
 #include <random>
 
 #include "dem_solver/physics/walls.hpp"
+#include "tests/dem/terrain_mesh.hpp"
 
 namespace dfb::dem {
 namespace {
@@ -148,6 +149,61 @@ TEST(DemWalls, ValidationNamesTheProblem) {
   m.vertices = {{0, 0, 0}};
   m.triangles = {{0, 0, 3}};
   EXPECT_THROW(validate(Wall{m}), std::invalid_argument);
+}
+
+bool same_bits(const WallContacts& a, const WallContacts& b) {
+  if (a.size != b.size) return false;
+  for (int k = 0; k < a.size; ++k)
+    if (!(a[k].normal == b[k].normal) || a[k].overlap != b[k].overlap) return false;
+  return true;
+}
+
+// The index must find every triangle the brute-force search finds, in the same order: then
+// the contacts are the same bits (a missed triangle, e.g. one cell of the query box left out,
+// changes or drops contacts and fails this). Spheres from far below a cell to several cells
+// across, centred near the surface, on it and beyond the mesh's bounding box.
+TEST(DemWalls, IndexedMeshGivesTheBruteForceContactsBitForBit) {
+  const TriMesh brute = test::terrain(40, 7);
+  TriMesh indexed = brute;
+  index_mesh(indexed);
+  const TriMeshIndexSize size = index_size(indexed);
+  EXPECT_GT(size.cells, 100u);  // a real grid, not one cell holding everything
+  EXPECT_GE(size.references, brute.triangles.size());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.1, 1.1), dz(-0.06, 0.1), lr(std::log(1e-3), 0.0);
+  int touching = 0, several = 0;
+  for (int q = 0; q < 20000; ++q) {
+    const double r = 0.1 * std::exp(lr(rng));  // 1e-4 .. 0.1: up to 4 cells of 0.025
+    const Vec3 c{u(rng), u(rng), dz(rng)};
+    const WallContacts a = contacts(brute, c, r), b = contacts(indexed, c, r);
+    ASSERT_TRUE(same_bits(a, b)) << "sphere " << q << " at (" << c.x << ", " << c.y << ", " << c.z
+                                 << "), r = " << r << ": " << a.size << " contacts "
+                                 << "by brute force, " << b.size << " indexed";
+    touching += a.size > 0;
+    several += a.size > 1;
+  }
+  // The comparison is only worth something if many spheres touch (guards the set-up).
+  EXPECT_GT(touching, 2500);  // 3109 of 20000 with these seeds
+  EXPECT_GT(several, 100);
+}
+
+TEST(DemWalls, MeshIndexForOtherTrianglesIsIgnored) {
+  TriMesh m = test::terrain(4, 1);
+  index_mesh(m);
+  // A triangle added after indexing, far from the others: found (the stale index is not used).
+  const auto base = static_cast<std::uint32_t>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), {{5, 5, 0}, {6, 5, 0}, {5, 6, 0}});
+  m.triangles.push_back({base, base + 1, base + 2});
+  const auto c = contacts(m, {5.2, 5.2, 0.05}, 0.1);
+  ASSERT_EQ(c.size, 1);
+  EXPECT_NEAR(c[0].overlap, 0.05, 1e-12);
+}
+
+TEST(DemWalls, MeshWithNonFiniteVertexIsRejected) {
+  TriMesh m = test::terrain(2, 1);
+  m.vertices[4].z = std::nan("");
+  EXPECT_THROW(validate(Wall{m}), std::invalid_argument);
+  EXPECT_THROW(index_mesh(m), std::invalid_argument);
 }
 
 }  // namespace
