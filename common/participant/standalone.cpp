@@ -56,11 +56,19 @@ int drive(Solver& solver, const ProgramInfo& info, const StandaloneRun& run,
   const coupling::RolePlan& role = role_name == "lbm"   ? plan.lbm
                                    : role_name == "dem" ? plan.dem
                                                         : plan.shell;
-  log::info(
-      fmt::format("{} windows of {:.6g} s ({}); {} step(s) of {:.6g} s each, stable step "
-                  "{:.6g} s set by {}",
-                  plan.windows, plan.window_dt, plan.window_reason, role.steps_per_interval,
-                  role.dt, step.dt, step.criterion));
+  // Alone, the window is this solver's steps unless the scene sets coupling.window: then its
+  // reason already names the stable step's limit, said once.
+  if (plan.window_reason != "coupling.window" && role.dt == step.dt)
+    log::info(fmt::format(
+        "{} windows of {:.6g} s, each {} step(s) of {:.6g} s: the stable step, "
+        "set by {}",
+        plan.windows, plan.window_dt, role.steps_per_interval, role.dt, step.criterion));
+  else
+    log::info(
+        fmt::format("{} windows of {:.6g} s ({}); {} step(s) of {:.6g} s each, stable step "
+                    "{:.6g} s set by {}",
+                    plan.windows, plan.window_dt, plan.window_reason, role.steps_per_interval,
+                    role.dt, step.dt, step.criterion));
 
   auto root = scene.root();
   const auto every = static_cast<std::uint64_t>(
