@@ -33,6 +33,19 @@ namespace dfb::dem {
 namespace {
 constexpr std::uint32_t kChunk = PairBatch::kMax;  // pairs tested at once in the sweep
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+// How far ahead the sweep prefetches, in grains: the rows after the group being integrated,
+// and the grains after the partners' front (8, 16 and 32 for the former measured alike:
+// docs/dem-performance.md, "Prefetch").
+constexpr std::size_t kAhead = 24;
+
+// Requests the cache lines of [first, end) (kWrite: to be written). Integer addresses: the
+// line-aligned start may lie before the array, which a pointer must not.
+template <int kWrite>
+[[gnu::always_inline]] inline void prefetch_lines(const void* first, const void* end) {
+  const auto e = reinterpret_cast<std::uintptr_t>(end);
+  for (auto a = reinterpret_cast<std::uintptr_t>(first) & ~std::uintptr_t{63}; a < e; a += 64)
+    __builtin_prefetch(reinterpret_cast<const void*>(a), kWrite, 3);
+}
 }  // namespace
 
 double World::max_displacement2() const {
@@ -230,6 +243,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   std::vector<WallHit>& wall_hits = wall_hits_[static_cast<std::size_t>(block)];
   std::uint32_t c = cross_block_start_[block];  // next cross pair met in this block
   std::size_t started = b0;                     // grains [b0, started) have their sums begun
+  std::size_t front = b0;  // grains [.., front) of the partners' front prefetched
   // The sums of the grains in play, in the block's ring (build_partition: no two of them share
   // a slot).
   SumSlot* const ring = ring_[static_cast<std::size_t>(block)].data();
@@ -325,8 +339,33 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
     acc = f * inv_mass_[k] + cfg_.gravity;
     ang = t * inv_inertia_[k];
   };
+  // Prefetch. Beyond the L3 share (10^4 grains and up) the sweep's ~20 streams come from memory
+  // and the hardware prefetcher does not keep up with so many (docs/dem-performance.md,
+  // "Prefetch"; no effect on the results). Two kinds are requested by hand: the data a grain's
+  // own turn reads first (the Gear derivatives, read and written by the integrator; 1/m, 1/I,
+  // the list row, the held loads) for the rows kAhead on, here; and x, v, w, r of the grains
+  // just past the partners' front, which a group meets for the first time, in the group loop.
+  // Kept inline: in a lambda of its own, GCC 12 judged the call free of side effects and
+  // dropped it, prefetches and all.
   // Grains [k0, k0 + count) with their accelerations: corrector and next predictor at once.
   auto integrate = [&](std::size_t k0, std::size_t count, const Vec3* acc, const Vec3* ang) {
+    if (const std::size_t f0 = k0 + kAhead; f0 + count < b1) {
+      if (cfg_.integrator == Integrator::kGear5)
+        for (std::vector<Vec3>* arr :
+             {&s_.a, &s_.x3, &s_.x4, &s_.x5, &s_.phi, &s_.dw, &s_.phi3, &s_.phi4, &s_.phi5})
+          prefetch_lines<1>(arr->data() + f0, arr->data() + f0 + count);
+      prefetch_lines<0>(inv_mass_.data() + f0, inv_mass_.data() + f0 + count);
+      prefetch_lines<0>(inv_inertia_.data() + f0, inv_inertia_.data() + f0 + count);
+      prefetch_lines<0>(pairs_.j.data() + row_start_[f0], pairs_.j.data() + row_start_[f0 + count]);
+      if (has_ext_loads_) {
+        prefetch_lines<0>(s_.ext_force.data() + f0, s_.ext_force.data() + f0 + count);
+        prefetch_lines<0>(s_.ext_torque.data() + f0, s_.ext_torque.data() + f0 + count);
+      }
+      if (has_node_forces_) {
+        prefetch_lines<0>(nf_.data() + f0, nf_.data() + f0 + count);
+        prefetch_lines<0>(nt_.data() + f0, nt_.data() + f0 + count);
+      }
+    }
     if (corrector == nullptr) {
       for (std::size_t q = 0; q < count; ++q) {
         s_.a[k0 + q] = acc[q];
@@ -377,6 +416,15 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
       lane_end[k - g0] = static_cast<std::uint8_t>(m);
       chit_end[k - g0] = static_cast<std::uint8_t>(mc);
       ++k;
+    }
+    // The front: grains [need, need + kAhead) are the next partners met for the first time.
+    if (const std::size_t hi = std::min(need + kAhead, b1); hi > front) {
+      const std::size_t f0 = std::max(front, need);
+      prefetch_lines<0>(s_.x.data() + f0, s_.x.data() + hi);
+      prefetch_lines<0>(s_.v.data() + f0, s_.v.data() + hi);
+      prefetch_lines<0>(s_.w.data() + f0, s_.w.data() + hi);
+      prefetch_lines<0>(s_.radius.data() + f0, s_.radius.data() + hi);
+      front = hi;
     }
     evaluate(m);
     begin_sums(need);
