@@ -37,6 +37,10 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // and the grains after the partners' front (8, 16 and 32 for the former measured alike:
 // docs/dem-performance.md, "Prefetch").
 constexpr std::size_t kAhead = 24;
+// Grains from which the sweep prefetches: below, the state (~0.7 kB per grain) stays in this
+// machine's L3 share and the prefetch instructions cost ~8 % of a step; from 2·10^4 on they
+// pay (docs/dem-performance.md, "Prefetch").
+constexpr std::size_t kPrefetchFrom = 16384;
 
 // Requests the cache lines of [first, end) (kWrite: to be written). Integer addresses: the
 // line-aligned start may lie before the array, which a pointer must not.
@@ -243,6 +247,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   std::vector<WallHit>& wall_hits = wall_hits_[static_cast<std::size_t>(block)];
   std::uint32_t c = cross_block_start_[block];  // next cross pair met in this block
   std::size_t started = b0;                     // grains [b0, started) have their sums begun
+  const bool prefetch = s_.size() >= kPrefetchFrom;
   std::size_t front = b0;  // grains [.., front) of the partners' front prefetched
   // The sums of the grains in play, in the block's ring (build_partition: no two of them share
   // a slot).
@@ -349,7 +354,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   // dropped it, prefetches and all.
   // Grains [k0, k0 + count) with their accelerations: corrector and next predictor at once.
   auto integrate = [&](std::size_t k0, std::size_t count, const Vec3* acc, const Vec3* ang) {
-    if (const std::size_t f0 = k0 + kAhead; f0 + count < b1) {
+    if (const std::size_t f0 = k0 + kAhead; prefetch && f0 + count < b1) {
       if (cfg_.integrator == Integrator::kGear5)
         for (std::vector<Vec3>* arr :
              {&s_.a, &s_.x3, &s_.x4, &s_.x5, &s_.phi, &s_.dw, &s_.phi3, &s_.phi4, &s_.phi5})
@@ -418,7 +423,7 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
       ++k;
     }
     // The front: grains [need, need + kAhead) are the next partners met for the first time.
-    if (const std::size_t hi = std::min(need + kAhead, b1); hi > front) {
+    if (const std::size_t hi = std::min(need + kAhead, b1); prefetch && hi > front) {
       const std::size_t f0 = std::max(front, need);
       prefetch_lines<0>(s_.x.data() + f0, s_.x.data() + hi);
       prefetch_lines<0>(s_.v.data() + f0, s_.v.data() + hi);
