@@ -39,6 +39,9 @@ struct WorldConfig {
   /// count (and the order only on positions and ids), so restarts stay bit-identical.
   std::uint64_t reorder_interval = 1000;
   std::size_t reorder_min_grains = 1024;
+  /// Systems of at least this many grains prefetch in the sweep (world_forces.cpp: it pays
+  /// once the state leaves the cache). Changes no result: the tests compare both ways.
+  std::size_t prefetch_min_grains = 16384;
 };
 
 /// Thrown by a step that meets a state it cannot continue from (criterion "nan": a grain

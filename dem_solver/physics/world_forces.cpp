@@ -37,10 +37,6 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // and the grains after the partners' front (8, 16 and 32 for the former measured alike:
 // docs/dem-performance.md, "Prefetch").
 constexpr std::size_t kAhead = 24;
-// Grains from which the sweep prefetches: below, the state (~0.7 kB per grain) stays in this
-// machine's L3 share and the prefetch instructions cost ~8 % of a step; from 2·10^4 on they
-// pay (docs/dem-performance.md, "Prefetch").
-constexpr std::size_t kPrefetchFrom = 16384;
 
 // Requests the cache lines of [first, end) (kWrite: to be written). Integer addresses: the
 // line-aligned start may lie before the array, which a pointer must not.
@@ -247,7 +243,9 @@ World::SweepCounts World::sweep(int block, double dt, const StepFactors* correct
   std::vector<WallHit>& wall_hits = wall_hits_[static_cast<std::size_t>(block)];
   std::uint32_t c = cross_block_start_[block];  // next cross pair met in this block
   std::size_t started = b0;                     // grains [b0, started) have their sums begun
-  const bool prefetch = s_.size() >= kPrefetchFrom;
+  // Below cfg_.prefetch_min_grains the state (~0.7 kB per grain) stays in this machine's L3
+  // share and the prefetch instructions cost ~8 % of a step; from 2·10^4 on they pay.
+  const bool prefetch = s_.size() >= cfg_.prefetch_min_grains;
   std::size_t front = b0;  // grains [.., front) of the partners' front prefetched
   // The sums of the grains in play, in the block's ring (build_partition: no two of them share
   // a slot).

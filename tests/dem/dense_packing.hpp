@@ -21,10 +21,9 @@ struct DensePacking {
   Box box;
 };
 
-inline DensePacking make_dense_packing(int nx, int ny, int nz,
-                                       Integrator kind = Integrator::kGear5) {
+inline DensePacking make_dense_packing(int nx, int ny, int nz, Integrator kind = Integrator::kGear5,
+                                       WorldConfig cfg = {}) {
   DensePacking pk;
-  WorldConfig cfg;
   cfg.gravity = {0, 0, 0};
   cfg.integrator = kind;
   pk.world = World(cfg);

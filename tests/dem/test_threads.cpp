@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <limits>
 #include <random>
 
 #include "dense_packing.hpp"
@@ -100,6 +101,34 @@ TEST_P(DemStepN, SkinListGivesTheBitsOfAListRebuiltEveryStep) {
   };
   const Checkpoint skin = run(0.1), every = run(0.0);
   EXPECT_TRUE(test::same_bits(skin, every));
+}
+
+// The sweep's prefetches (world_forces.cpp) change no value: a stirred 1024-grain packing with
+// held external loads, prefetching (threshold 0) and not, gives the same bits; the run also
+// exercises the prefetch's index arithmetic under the sanitizers (row bounds, the front's
+// window at the block's end).
+TEST_P(DemStepN, PrefetchChangesNoBit) {
+  auto run = [](std::size_t prefetch_min) {
+    WorldConfig cfg;
+    cfg.prefetch_min_grains = prefetch_min;
+    test::DensePacking pk = test::make_dense_packing(16, 16, 8, GetParam(), cfg);
+    World& w = pk.world;
+    GrainState s = w.grains();
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    for (Vec3& v : s.v) v = {u(rng), u(rng), u(rng)};
+    w.restore(s, w.node_springs(), w.nodes(), w.node_impulse(), w.internal());
+    std::vector<Vec3> f(s.size()), t(s.size());
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      f[k] = {1e-4 * u(rng), 1e-4 * u(rng), 1e-4 * u(rng)};
+      t[k] = {1e-8 * u(rng), 1e-8 * u(rng), 1e-8 * u(rng)};
+    }
+    w.set_external_loads(s.id, f, t);
+    for (int k = 1; k <= 20; ++k) w.step_n(k, 3e-7);  // 210 steps
+    EXPECT_GT(w.grain_contact_count(), 0u);
+    return save_checkpoint(w);
+  };
+  EXPECT_TRUE(test::same_bits(run(0), run(std::numeric_limits<std::size_t>::max())));
 }
 
 // The wall loads too: the box's six faces touch grains of both thread blocks of a 1024-grain
