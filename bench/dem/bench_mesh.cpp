@@ -5,7 +5,6 @@
 //   build/release/bin/dem_bench --benchmark_filter=MeshContacts --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <random>
 #include <vector>
 
@@ -27,7 +26,7 @@ void BM_MeshContacts(benchmark::State& state) {
   std::vector<Vec3> centres(256);
   for (Vec3& c : centres) {
     const double x = u(rng), y = u(rng);
-    c = {x, y, 0.03 * std::sin(7 * x) * std::cos(5 * y) + 0.02 * x * y + 0.5 * r};
+    c = {x, y, test::terrain_height(x, y) + 0.5 * r};
   }
   const Wall wall{mesh};  // once: a TriMesh passed as a Wall would be copied per call
   std::size_t contacts = 0, queries = 0;
