@@ -83,16 +83,20 @@ void cylinder_contact(const Cylinder& w, const Vec3& c, double r, WallContacts& 
   out.push(w.inside ? -e : e, r - dist);
 }
 
+// The cell along axis a holding coordinate u (clamped into the grid as a double, so a far
+// coordinate cannot overflow the int). Monotonic in u: the candidates argument below needs it.
+int cell_of(const TriMeshIndex& g, int a, double u) {
+  return static_cast<int>(
+      std::clamp(std::floor((u - g.lo[a]) * g.inv_h), 0.0, static_cast<double>(g.n[a] - 1)));
+}
+
 // Cell range [i0, i1] along each axis of the cells that the box [c - r, c + r] overlaps;
 // false if it misses the mesh's bounding box (or c is NaN).
 bool cell_range(const TriMeshIndex& g, const Vec3& c, double r, int i0[3], int i1[3]) {
-  const double cv[3] = {c.x, c.y, c.z}, lo[3] = {g.lo.x, g.lo.y, g.lo.z},
-               hi[3] = {g.hi.x, g.hi.y, g.hi.z};
   for (int a = 0; a < 3; ++a) {
-    if (!(cv[a] + r >= lo[a] && cv[a] - r <= hi[a])) return false;
-    const double top = g.n[a] - 1.0;  // clamped as doubles: no overflow converting to int
-    i0[a] = static_cast<int>(std::clamp(std::floor((cv[a] - r - lo[a]) * g.inv_h), 0.0, top));
-    i1[a] = static_cast<int>(std::clamp(std::floor((cv[a] + r - lo[a]) * g.inv_h), 0.0, top));
+    if (!(c[a] + r >= g.lo[a] && c[a] - r <= g.hi[a])) return false;
+    i0[a] = cell_of(g, a, c[a] - r);
+    i1[a] = cell_of(g, a, c[a] + r);
   }
   return true;
 }
@@ -227,13 +231,11 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
 
 void index_mesh(TriMesh& m) {
   check_mesh(m);
-  auto g = std::make_shared<TriMeshIndex>();
-  g->triangles = m.triangles.size();
   const std::size_t nt = m.triangles.size();
-  if (nt == 0) {
-    m.index = nullptr;
-    return;
-  }
+  m.index = nullptr;
+  if (nt == 0) return;
+  auto g = std::make_shared<TriMeshIndex>();
+  g->triangles = nt;
   // Triangle boxes, their union and mean largest extent (the cell size: a grain-sized query
   // then overlaps a few cells of a few triangles each).
   std::vector<Vec3> blo(nt), bhi(nt);
@@ -274,9 +276,8 @@ void index_mesh(TriMesh& m) {
     for (std::size_t e = 0; e < nt; ++e) {
       int i0[3], i1[3];
       for (int a = 0; a < 3; ++a) {
-        const double top = g->n[a] - 1.0;
-        i0[a] = static_cast<int>(std::clamp(std::floor((blo[e][a] - lo[a]) * g->inv_h), 0.0, top));
-        i1[a] = static_cast<int>(std::clamp(std::floor((bhi[e][a] - lo[a]) * g->inv_h), 0.0, top));
+        i0[a] = cell_of(*g, a, blo[e][a]);
+        i1[a] = cell_of(*g, a, bhi[e][a]);
       }
       for (int k = i0[2]; k <= i1[2]; ++k)
         for (int j = i0[1]; j <= i1[1]; ++j)
